@@ -2,10 +2,19 @@
 # project's packages importable without pip (the device has no registry) and defines the
 # seven programs as shell functions.  Usage: `source bench/device_env.sh`.
 WARP_VERSION=1.19.0
+# Either the wheel split in three (.whl/part_0*, 50 MB each) or the installed package as an
+# xz tarball split in two (.whl/site_0*, ~50 MB each, see bench/pack_warp.sh): one device
+# call fewer before the machine can work.
 if [ ! -d /tmp/site/warp ]; then
-  cat .whl/part_0* > /tmp/warp_lang-${WARP_VERSION}-py3-none-manylinux_2_28_x86_64.whl &&
-  python3 -m pip install -q --no-index --no-deps --no-compile --target /tmp/site \
-      /tmp/warp_lang-${WARP_VERSION}-py3-none-manylinux_2_28_x86_64.whl || return 1
+  if ls .whl/site_0* >/dev/null 2>&1; then
+    mkdir -p /tmp/site && cat .whl/site_0* | python3 -c "import sys, tarfile
+tarfile.open(fileobj=sys.stdin.buffer, mode='r|xz').extractall('/tmp/site', filter='data')" ||
+      return 1
+  else
+    cat .whl/part_0* > /tmp/warp_lang-${WARP_VERSION}-py3-none-manylinux_2_28_x86_64.whl &&
+    python3 -m pip install -q --no-index --no-deps --no-compile --target /tmp/site \
+        /tmp/warp_lang-${WARP_VERSION}-py3-none-manylinux_2_28_x86_64.whl || return 1
+  fi
 fi
 mkdir -p /tmp/pkgs
 for pair in sphsolver:solver gencase:gencase measuretool:tools/measuretool flowtool:tools/flowtool \
