@@ -456,7 +456,7 @@ class Decomposition:
             buf = wp.empty(max(total, 1), dtype=a.dtype, device=dev)
             if total:
                 wp.launch(g, dim=total, inputs=[sidx, a, buf], device=dev)
-            out.append(np.ascontiguousarray(buf.numpy()[:total]))
+            out.append(np.ascontiguousarray(buf[:total].numpy()))
         # the kept particles (with their exclusion flags) to [0, n_keep)
         if n_keep:
             for a in fields + [sim.p.excl]:

@@ -197,7 +197,7 @@ class CellList:
         n = pos.shape[0] if count is None else int(count)
         bbox = None
         if not self.fixed_box:
-            p = pos.numpy()[:n] if n else np.zeros((1, 3))
+            p = pos[:n].numpy() if n else np.zeros((1, 3))
             bbox = (p.min(axis=0) if n else np.zeros(3), p.max(axis=0) if n else np.ones(3))
         grid = self._grid_for(bbox)
         if self._keys is None or self._keys.shape[0] < 2 * max(n, 1):

@@ -414,8 +414,8 @@ class Simulation:
         snap = self.snapshot(sort=False)
         ictl, tctl = self.ictl.numpy(), self.tctl.numpy()
         n = int(ictl[I_NP])
-        zone = self.p.zone.numpy()[:n] if self.p.zone is not None else None
-        excl = self.p.excl.numpy()[:n].copy()
+        zone = self.p.zone[:n].numpy() if self.p.zone is not None else None
+        excl = self.p.excl[:n].numpy().copy()
         self._allocate(capacity)
         restart = {k: snap[k] for k in ("vel_m1", "rho_m1", "tau") if k in snap}
         self._upload(snap, restart)
@@ -643,22 +643,22 @@ class Simulation:
     def drain_log(self, nlog: int) -> dict:
         lg = self.divider.log
         k = min(nlog, lg.cap)
-        out = {"idp": lg.idp.numpy()[:k].copy(), "pos": lg.pos.numpy()[:k].copy(),
-               "vel": lg.vel.numpy()[:k].copy(), "rho": lg.rho.numpy()[:k].copy(),
-               "reason": lg.reason.numpy()[:k].copy(), "time": lg.time.numpy()[:k].copy()}
+        out = {"idp": lg.idp[:k].numpy().copy(), "pos": lg.pos[:k].numpy().copy(),
+               "vel": lg.vel[:k].numpy().copy(), "rho": lg.rho[:k].numpy().copy(),
+               "reason": lg.reason[:k].numpy().copy(), "time": lg.time[:k].numpy().copy()}
         return out
 
     def snapshot(self, sort=True) -> dict:
         """Active particles as numpy (sorted by idp), with the restart arrays."""
         n = self.n()
-        arr = {"pos": self.p.pos.numpy()[:n], "vel": self.p.vel.numpy()[:n],
-               "rho": self.p.rho.numpy()[:n], "idp": self.p.idp.numpy()[:n],
-               "mk": self.p.mk.numpy()[:n], "type": self.p.type.numpy()[:n]}
+        arr = {"pos": self.p.pos[:n].numpy(), "vel": self.p.vel[:n].numpy(),
+               "rho": self.p.rho[:n].numpy(), "idp": self.p.idp[:n].numpy(),
+               "mk": self.p.mk[:n].numpy(), "type": self.p.type[:n].numpy()}
         if not self.symplectic:
-            arr["vel_m1"] = self.integ.vel_m1.numpy()[:n]
-            arr["rho_m1"] = self.integ.rho_m1.numpy()[:n]
+            arr["vel_m1"] = self.integ.vel_m1[:n].numpy()
+            arr["rho_m1"] = self.integ.rho_m1[:n].numpy()
         if self.cfg.visco == 2:
-            arr["tau"] = self.integ.tau.numpy()[:n].reshape(n, 6)
+            arr["tau"] = self.integ.tau[:n].numpy().reshape(n, 6)
         if sort:
             order = np.argsort(arr["idp"], kind="stable")
             arr = {k: v[order] for k, v in arr.items()}

@@ -583,8 +583,8 @@ class InOut:
         adv = [i for i, z in enumerate(self.zones) if z.refilling == REFILL_ADVANCED]
         m = n + k
         if adv and self.nstep % self.config.refilling_rate == 0:
-            zone = A["zone"].numpy()[:m]
-            pos = A["pos"].numpy()[:m]
+            zone = A["zone"][:m].numpy()
+            pos = A["pos"][:m].numpy()
             new_pos, new_zone = [], []
             for i in adv:
                 sel = zone == i
@@ -712,9 +712,9 @@ class InOut:
                               int(self.w_images.shape[0]), self.w_dom[0], self.w_dom[1],
                               vel, rho], device=dev)
         if self.needs_motion_constraint:
-            znp = zone.numpy()[:n]
-            pnp = pos.numpy()[:n]
-            vnp = vel.numpy()[:n].copy()
+            znp = zone[:n].numpy()
+            pnp = pos[:n].numpy()
+            vnp = vel[:n].numpy().copy()
             for i, z in enumerate(self.zones):
                 if z.velocity.mode == VEL_INTERPOLATED:
                     sel = znp == i
@@ -876,8 +876,8 @@ class SolverHook:
             self.io.restore(restart, source=str(getattr(sim, "restart_path", "")))
             # the buffers are in the part; refresh the zone array
             n = sim.n()
-            self._write_zone(self.io.zone_of_particles(sim.p.pos.numpy()[:n],
-                                                       sim.p.type.numpy()[:n]), 0, n)
+            self._write_zone(self.io.zone_of_particles(sim.p.pos[:n].numpy(),
+                                                       sim.p.type[:n].numpy()), 0, n)
         elif restart:
             raise InputError("the part restarted from holds no inlet/outlet state",
                              file=str(getattr(sim, "restart_path", "")) or None,
@@ -894,7 +894,7 @@ class SolverHook:
     # the solver's arrays -------------------------------------------------------------
     def _host(self, n, names):
         P = self.sim.p
-        return {k: getattr(P, k).numpy()[:n] for k in names}
+        return {k: getattr(P, k)[:n].numpy() for k in names}
 
     def _write_zone(self, zone, start, stop):
         if self.sim.p.zone is not None and stop > start:
@@ -951,7 +951,7 @@ class SolverHook:
         if prev is None:
             return
         pidp, ppos, pzone = prev
-        idp = sim.p.idp.numpy()[:n]
+        idp = sim.p.idp[:n].numpy()
         buf = np.nonzero(host["type"] == TYPE_BUFFER)[0]
         if buf.size == 0 or pidp.size == 0:
             return
@@ -970,12 +970,12 @@ class SolverHook:
 
     def _remember_positions(self, sim, n):
         """Positions of the buffer particles of interpolated-velocity zones (by id)."""
-        zone = self.io._zone_buf.numpy()[:n]
+        zone = self.io._zone_buf[:n].numpy()
         normal_only = np.array([z.velocity.mode == VEL_INTERPOLATED for z in self.io.zones])
         sel = np.nonzero((zone >= 0) & normal_only[np.maximum(zone, 0)])[0]
-        idp = sim.p.idp.numpy()[:n][sel]
+        idp = sim.p.idp[:n].numpy()[sel]
         order = np.argsort(idp)
-        self._prev_positions = (idp[order], sim.p.pos.numpy()[:n][sel][order],
+        self._prev_positions = (idp[order], sim.p.pos[:n].numpy()[sel][order],
                                 zone[sel][order])
 
     def update_buffer(self, sim, grid, t_next):
