@@ -7,7 +7,7 @@
 #
 #   bench      card, solver_bench on the perftest cases 1M, 4M, 13M (gencase), CPU-vs-CUDA
 #              check first, per-phase and per-kernel times         (~5 min)
-#   quick      bench and measure in about 6 min (100 timed steps per size), for a short call
+#   quick      bench and measure in about 5 min (100 timed steps per size), for a short call
 #   measure    measuretool_bench: 11 x 201 points over 100 parts of 3 M particles (~2-3 min)
 #   paper2     the paper's case at dp 2 mm: gencase and 0.05 s of sphsolver, the wall time
 #              of 5 s extrapolated from its Run.out                (~4 min)
@@ -30,13 +30,13 @@ stage_bench() {
 stage_quick() {
     nvidia-smi --query-gpu=name,memory.total,driver_version,clocks.max.sm --format=csv \
         | tee "$OUTDIR/gpu.txt"
-    timeout 260 python3 bench/solver_bench.py --sizes 1M,4M,13M --device cuda --steps 100 \
-        --warmup 10 --kernels --kernel-steps 5 --check 2>&1 | tee "$OUTDIR/solver_bench.txt"
-    stage_measure
+    timeout 200 python3 bench/solver_bench.py --sizes 1M,4M,13M --device cuda --steps 100 \
+        --warmup 10 --kernels --kernel-steps 3 --check 2>&1 | tee "$OUTDIR/solver_bench.txt"
+    MEASURE_TIMEOUT=90 stage_measure
 }
 
 stage_measure() {
-    timeout 150 python3 bench/measuretool_bench.py --dir /tmp/mtbench --generate \
+    timeout "${MEASURE_TIMEOUT:-150}" python3 bench/measuretool_bench.py --dir /tmp/mtbench --generate \
         --n-particles 3000000 --parts 100 --device cuda 2>&1 | tee "$OUTDIR/measuretool_bench.txt"
     rm -rf /tmp/mtbench
 }
