@@ -561,17 +561,14 @@ class InOut:
                       device=dev)
             wp.launch(creation_flags_kernel, dim=n, inputs=[create, n, flag], device=dev)
             wp.utils.array_scan(flag[:n], offset[:n], inclusive=False)
-            last = np.concatenate([offset[n - 1:n].numpy(), flag[n - 1:n].numpy()])
-            k = int(last[0] + last[1])
-        else:
-            k = 0
-        if k:
+            # the capacity holds n + buffer_bound(): no host read of the count before
             wp.launch(create_kernel, dim=n,
                       inputs=[create, offset, n, self.w_dir, self.w_width, self.w_mk,
                               int(next_idp), float(self.rho0), A["pos"], A["vel"], A["rho"],
                               A["idp"], A["mk"], A["type"], A["excl"], A["zone"], counts],
                       device=dev)
         c = counts.numpy()
+        k = int(c[:, C_CREATED].sum())
         step_counts = {name: np.zeros(self.nz, dtype=np.int64) for name in COUNTER_NAMES}
         step_counts["to_buffer"] += c[:, C_TO_BUFFER]
         step_counts["removed_input"] += c[:, C_REM_INPUT]
@@ -938,7 +935,7 @@ class SolverHook:
                   "vel_m1": I.vel_m1 if self.verlet else None,
                   "rho_m1": I.rho_m1 if self.verlet else None, "tau": I.tau}
         k = self.io.step_device(t_next, arrays, n, next_idp)
-        ictl = sim.ictl.numpy()
+        ictl = ictl.copy()      # the device's ictl is not changed by step_device
         ictl[self._I_NP] = n + k
         ictl[self._I_NEXT_IDP] = self.io.next_idp
         sim.ictl.assign(ictl)
