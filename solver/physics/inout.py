@@ -221,6 +221,7 @@ class InOut:
         self.set_periodic(np.zeros((1, 3)), geo.domain_min, geo.domain_max)
         self._zone_buf = None
         self._step_buf = None
+        self._gauge_cache = {}
         self.last_counts = None
 
     # ------------------------------------------------------------------ construction
@@ -743,14 +744,21 @@ class InOut:
         g[:, 2] = zmin + self.dp * np.arange(npts)
         return g
 
+    def _gauge_arrays(self, i, z):
+        """The gauge points of zone i (host), on the device, and the device output array:
+        built once (the points do not move), not every step."""
+        if i not in self._gauge_cache:
+            g = self._gauge_points(z)
+            self._gauge_cache[i] = (g, wp.array(g, dtype=wp.vec3d, device=self.device),
+                                    wp.zeros(g.shape[0], dtype=float, device=self.device))
+        return self._gauge_cache[i]
+
     def _calculated_zsurf(self, pos, ptype, grid, sorted_index):
         """Water level in front of zones with a calculated zsurf (§8.3)."""
         for i, z in enumerate(self.zones):
             if z.zsurf.mode != ZSURF_CALCULATED:
                 continue
-            g = self._gauge_points(z)
-            wg = wp.array(g, dtype=wp.vec3d, device=self.device)
-            out = wp.zeros(g.shape[0], dtype=float, device=self.device)
+            g, wg, out = self._gauge_arrays(i, z)
             wp.launch(gauge_kernel, dim=g.shape[0],
                       inputs=[grid, 1 if sorted_index else 0, pos, ptype, wg, float(self.h),
                               self.kernel, self.dim, float(self.mass / self.rho0),
