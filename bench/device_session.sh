@@ -23,15 +23,13 @@ source bench/device_env.sh || { echo "device_session: bench/device_env.sh failed
 stage_bench() {
     nvidia-smi --query-gpu=name,memory.total,driver_version,clocks.max.sm --format=csv \
         | tee "$OUTDIR/gpu.txt"
-    timeout 400 python3 bench/solver_bench.py --sizes 1M,4M,13M --device cuda --steps 200 \
-        --warmup 20 --kernels --check 2>&1 | tee "$OUTDIR/solver_bench.txt"
+    timeout "${BENCH_TIMEOUT:-400}" python3 bench/solver_bench.py --sizes 1M,4M,13M \
+        --device cuda --steps "${BENCH_STEPS:-200}" --warmup "${BENCH_WARMUP:-20}" --kernels \
+        --kernel-steps "${BENCH_KERNEL_STEPS:-10}" --check 2>&1 | tee "$OUTDIR/solver_bench.txt"
 }
 
 stage_quick() {
-    nvidia-smi --query-gpu=name,memory.total,driver_version,clocks.max.sm --format=csv \
-        | tee "$OUTDIR/gpu.txt"
-    timeout 200 python3 bench/solver_bench.py --sizes 1M,4M,13M --device cuda --steps 100 \
-        --warmup 10 --kernels --kernel-steps 3 --check 2>&1 | tee "$OUTDIR/solver_bench.txt"
+    BENCH_TIMEOUT=200 BENCH_STEPS=100 BENCH_WARMUP=10 BENCH_KERNEL_STEPS=3 stage_bench
     MEASURE_TIMEOUT=90 stage_measure
 }
 

@@ -928,7 +928,7 @@ class SolverHook:
     def step(self, sim, t_next, dt):
         """After the particle update, before the division: create, remove, convert (on the
         device, :meth:`InOut.step_device`)."""
-        ictl = sim.ictl.numpy()
+        ictl = sim.ictl.numpy().copy()      # step_device leaves the device's ictl as it is
         n = int(ictl[self._I_NP])
         next_idp = int(ictl[self._I_NEXT_IDP])
         if self.io.needs_motion_constraint:
@@ -943,7 +943,6 @@ class SolverHook:
                   "vel_m1": I.vel_m1 if self.verlet else None,
                   "rho_m1": I.rho_m1 if self.verlet else None, "tau": I.tau}
         k = self.io.step_device(t_next, arrays, n, next_idp)
-        ictl = ictl.copy()      # the device's ictl is not changed by step_device
         ictl[self._I_NP] = n + k
         ictl[self._I_NEXT_IDP] = self.io.next_idp
         sim.ictl.assign(ictl)
