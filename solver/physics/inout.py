@@ -928,7 +928,9 @@ class SolverHook:
     def step(self, sim, t_next, dt):
         """After the particle update, before the division: create, remove, convert (on the
         device, :meth:`InOut.step_device`)."""
-        ictl = sim.ictl.numpy().copy()      # step_device leaves the device's ictl as it is
+        # read once (step_device does not change ictl); a copy, as on the CPU device
+        # .numpy() is a view of the device array
+        ictl = sim.ictl.numpy().copy()
         n = int(ictl[self._I_NP])
         next_idp = int(ictl[self._I_NEXT_IDP])
         if self.io.needs_motion_constraint:
