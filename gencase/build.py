@@ -21,6 +21,7 @@ from sphsolver.io import CaseData, MkBlock, XmlNode
 from .commands import Interpreter
 from .expr import Variables, format_number
 from .grid import Canvas
+from .normals import build_normals
 
 TYPE_FIXED, TYPE_MOVING, TYPE_FLOATING, TYPE_FLUID = 0, 1, 2, 3
 
@@ -153,6 +154,14 @@ class Case:
         self.hydrostatic()
         self.initials(casedef)
         self.special_initialize()
+        self.normal, self.normals_missing = build_normals(self, root)
+        if self.normal is not None:
+            ini = root.find("execution")
+            ini = ini.find("special") if ini is not None else None
+            ini = ini.find("initialize") if ini is not None else None
+            if ini is not None:      # applied here: not passed on to the solver
+                self.initialize_nodes.update(id(c) for c in ini.children
+                                             if c.tag.startswith("boundnormal_"))
         self.floating_data(casedef)
 
     def read_constants(self, casedef):
@@ -859,6 +868,8 @@ class Case:
         parameters, sim = self.parameters()
         constants = self.constants()
         constants.update({"source_xml": source_xml, "source_sha256": sha})
+        if self.normals_missing:
+            constants["normals_missing"] = "; ".join(self.normals_missing)
         blocks = {}
         casedef = self.root.find("casedef")
         ex = self.root.find("execution")
@@ -892,6 +903,8 @@ class Case:
             blocks["floatings"] = t
         particles = {"pos": self.pos, "vel": self.vel, "rho": self.rho, "idp": self.idp,
                      "mk": self.mk, "type": self.type}
+        if self.normal is not None:
+            particles["normal"] = self.normal
         return CaseData(name=name, particles=particles, constants=constants,
                         parameters=parameters, mk_blocks=self.mk_blocks, blocks=blocks)
 

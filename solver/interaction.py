@@ -21,6 +21,8 @@ Fluid a (type 3), over fluid (types 2, 3, 4) and bound (0, 1) neighbours b:
     ace_a  = -sum m_b ((p_a+p_b)/(rho_a rho_b) + R_ab + Pi_ab) grad W + a_lam + a_SPS
     arho_a = rho_a sum (m_b/rho_b) v_ab . grad W + D_a
 Bound a (DBC): arho_a = rho_a sum over fluid b of (m_b/rho_b) v_ab . grad W, ace = 0.
+mDBC (``Config.mdbc``, compiled in only for Boundary=2): the same, except that DDT 1 keeps the
+boundary pairs (physics/boundary_mdbc.py; the boundary densities come from its correction).
 Buffer a (type 4): nothing (its own derivatives are ignored, PHYSICS.md 8.5).
 Floating a (type 2; compiled in only for cases with floating bodies, ``Config.floating``):
 as fluid, without DDT, shifting or SPS tensor; a floating neighbour b has the body's particle
@@ -166,6 +168,7 @@ def make_interaction(cfg: Config, fast_math: bool = False):
     SPS = cfg.visco == 2
     PERIODIC = bool(cfg.periodic)
     FLOAT = bool(cfg.floating)
+    MDBC = bool(cfg.mdbc)
 
     @wp.kernel(enable_backward=False, module="unique",
                module_options={"fast_math": bool(fast_math)})
@@ -346,6 +349,11 @@ def make_interaction(cfg: Config, fast_math: bool = False):
                                     ddts += ddt_pair(DDT, rhoa, rhob, massb, rdotgrad, rr2,
                                                      c.eta2, dr[2], 0.0, c.rho0, c.ddtgz,
                                                      c.inv_gamma)
+                            elif wp.static(MDBC and DDT == 1):
+                                # mDBC: the boundary pairs count in DDT 1 (physics/boundary_mdbc.py)
+                                ddts += ddt_pair(DDT, rhoa, rhob, massb, rdotgrad, rr2,
+                                                 c.eta2, dr[2], 0.0, c.rho0, c.ddtgz,
+                                                 c.inv_gamma)
                             else:
                                 has_bound = 1
                         if wp.static(SHIFT > 0):

@@ -87,6 +87,7 @@ from .io import (TYPE_FLOATING, TYPE_FLUID, empty_excluded, part_index, part_nam
 from .io.case import open_checked
 from .io.part import PART_FORMAT
 from .neighbours import grid_box
+from .physics.boundary_mdbc import check_mdbc, launch_correction, make_correction
 from .physics.motion import Motion, parse_motion
 from .domain import simulation_domain
 from .physics.periodic import periodic_axes, periodic_setup
@@ -114,6 +115,8 @@ UNSUPPORTED_BLOCKS = {"floating": "floating bodies (a <floating> outside <floati
                       "inoutmesh": "inlet mesh data", "dsphchrono": "Chrono coupling"}
 
 EXIT_SIGNALS = {signal.SIGINT: 130, signal.SIGTERM: 143}
+# per-particle state beyond the particle schema that a restart or a re-allocation carries
+RESTART_ARRAYS = ("vel_m1", "rho_m1", "tau", "normal")
 
 
 def resolved_parameters(case, overrides: dict) -> dict:
@@ -132,9 +135,6 @@ def resolved_parameters(case, overrides: dict) -> dict:
 
 def check_supported(case, prm, notes: list):
     """Exit 2 (InputError) for what this solver does not do; notes for Run.out."""
-    if int(prm["Boundary"]) == 2:
-        raise InputError("Boundary=2 (mDBC) is not supported by this solver",
-                         valid="use Boundary=1 (DBC)")
     if int(prm["Shifting"]) == 4:
         raise InputError("Shifting=4 (advanced shifting) is not supported",
                          valid="Shifting 0, 1, 2 or 3")
@@ -236,6 +236,16 @@ class Simulation:
         # the MPI domain decomposition (sphsolver.decomposition.attach) when run on ranks
         self.decomp = None
         self.motion_table = parse_motion(case.blocks.get("motion"), case.mk_blocks, self.tmax)
+        # mDBC (physics/boundary_mdbc.py): normals checked here, the correction kernel below
+        self.mdbc = int(prm["Boundary"]) == 2
+        if self.mdbc:
+            normal = check_mdbc(prm, case, self.motion_table)
+            nb = int(np.sum(np.asarray(case.particles["type"]) < 2))
+            nn = int(np.sum(np.any(normal != 0, axis=1)))
+            self.notes.append(f"mDBC (SlipMode 1): {nn} of {nb} fixed/moving boundary particles "
+                              "have a normal (the others keep DBC)")
+            self.cfg.mdbc = True
+            self.mdbc_kernel = make_correction(self.cfg.kernel, self.dim, self.cfg.periodic)
         self._build_consts()
         parts = case.particles
         self.n0 = int(parts["pos"].shape[0])
@@ -326,6 +336,7 @@ class Simulation:
             self.integ.pos0, self.integ.vel0, self.integ.rho0 = z(wp.vec3d), z(wp.vec3), z(float)
         else:
             self.integ.vel_m1, self.integ.rho_m1 = z(wp.vec3), z(float)
+        self.normal = z(wp.vec3) if self.mdbc else None
         if self.cfg.visco == 2:
             self.integ.tau, self.integ.tau_new = z(wp.spatial_vector), z(wp.spatial_vector)
         else:
@@ -369,6 +380,8 @@ class Simulation:
             put(self.integ.rho_m1, rs.get("rho_m1", parts["rho"]), np.float32)
         if self.cfg.visco == 2:
             put(self.integ.tau, rs.get("tau", np.zeros((n, 6))), np.float32, (6,))
+        if self.mdbc:
+            put(self.normal, rs.get("normal", parts.get("normal")), np.float32, (3,))
         ictl = np.zeros(ICTL_SIZE, np.int32)
         tctl = np.zeros(TCTL_SIZE, np.float64)
         ictl[I_NP] = n
@@ -417,7 +430,7 @@ class Simulation:
         zone = self.p.zone[:n].numpy() if self.p.zone is not None else None
         excl = self.p.excl[:n].numpy().copy()
         self._allocate(capacity)
-        restart = {k: snap[k] for k in ("vel_m1", "rho_m1", "tau") if k in snap}
+        restart = {k: snap[k] for k in RESTART_ARRAYS if k in snap}
         self._upload(snap, restart)
         self.ictl.assign(ictl)
         self.tctl.assign(tctl)
@@ -437,7 +450,7 @@ class Simulation:
         ictl, tctl = self.control()
         if n > self.capacity:
             self._allocate(n)
-        self._upload(parts, {k: parts[k] for k in ("vel_m1", "rho_m1", "tau") if k in parts})
+        self._upload(parts, {k: parts[k] for k in RESTART_ARRAYS if k in parts})
         ictl[I_NP] = n
         ictl[I_NEXT_IDP] = max(int(ictl[I_NEXT_IDP]), int(np.max(parts["idp"])) + 1 if n else 0)
         self.set_control(ictl, tctl)
@@ -455,6 +468,8 @@ class Simulation:
             extra += [self.integ.vel_m1, self.integ.rho_m1]
         if self.cfg.visco == 2:
             extra.append(self.integ.tau)
+        if self.mdbc:
+            extra.append(self.normal)
         return extra
 
     def divide(self):
@@ -470,9 +485,13 @@ class Simulation:
         self.grid = self.divider.divide(self.consts, self.ictl, self.tctl, self.p,
                                         self.division_arrays(True))
 
-    def _interaction(self):
+    def _interaction(self, mdbc_correct: bool = True):
+        """Pack, (mDBC correction of the boundary densities unless ``mdbc_correct`` is
+        False: the Symplectic corrector), interaction, dt maxima."""
         dev = self.device
         cap = self.capacity
+        if self.mdbc and mdbc_correct:
+            launch_correction(self)
         wp.launch(pack_kernel, dim=cap, inputs=[self.consts, self.grid, self.ictl, self.p.pos,
                                                 self.p.vel, self.p.rho, self.p.type, self.posc,
                                                 self.velrho, self.d.press],
@@ -524,7 +543,7 @@ class Simulation:
             with tm("division"):
                 self._divide_mid()
             with tm("interaction"):
-                self._interaction()
+                self._interaction(mdbc_correct=False)
             with tm("integration"):
                 wp.launch(dt_variable, dim=1, inputs=[c, self.ictl, self.tctl, self.fmax, 8], device=dev)
                 wp.launch(self._sym_cor, dim=cap,
@@ -659,6 +678,8 @@ class Simulation:
             arr["rho_m1"] = self.integ.rho_m1[:n].numpy()
         if self.cfg.visco == 2:
             arr["tau"] = self.integ.tau[:n].numpy().reshape(n, 6)
+        if self.mdbc:
+            arr["normal"] = self.normal[:n].numpy()
         if sort:
             order = np.argsort(arr["idp"], kind="stable")
             arr = {k: v[order] for k, v in arr.items()}
@@ -718,7 +739,7 @@ def fastest_particle_line(snap: dict) -> str:
 def write_part_file(path, snap: dict, attrs: dict, excluded: dict, restart_ctl: dict):
     """A part (sphsolver.io.write_part) with its /restart group (exact-restart state)."""
     particles = {k: snap[k] for k in ("pos", "vel", "rho", "press", "idp", "mk", "type")}
-    restart_arrays = {k: snap[k] for k in ("vel_m1", "rho_m1", "tau") if k in snap}
+    restart_arrays = {k: snap[k] for k in RESTART_ARRAYS if k in snap}
     write_part(path, particles, attrs, excluded,
                extra_groups={"restart": (restart_arrays, restart_ctl)})
 
@@ -830,7 +851,7 @@ def run_case(outdir, case, device, overrides, stable=False, restart=None, quiet=
         if arrays["pos"].shape[0] > sim.capacity:      # inlets created particles
             sim._allocate(int(arrays["pos"].shape[0]))
         sim._upload({k: arrays[k] for k in ("pos", "vel", "rho", "idp", "mk", "type")},
-                    {k: arrays[k] for k in ("vel_m1", "rho_m1", "tau") if k in arrays})
+                    {k: arrays[k] for k in RESTART_ARRAYS if k in arrays})
         ictl = np.asarray(ratt["ictl"], np.int32)
         tctl = np.asarray(ratt["tctl"], np.float64)
         ictl[I_NP] = arrays["pos"].shape[0]

@@ -129,10 +129,11 @@ class Config:
     periodic: bool
     stable: bool
     floating: bool = False   # floating bodies (type 2 particles interact as fluid)
+    mdbc: bool = False       # Boundary=2: DDT 1 keeps the boundary pairs
 
     def key(self):
         return (self.kernel, self.dim, self.visco, self.ddt, self.shift, self.periodic,
-                self.stable, self.floating)
+                self.stable, self.floating, self.mdbc)
 
 
 @dataclass

@@ -25,6 +25,9 @@ PARTICLE_FIELDS = {
     "idp": (np.uint32, None, "-", "permanent particle id"),
     "mk": (np.uint16, None, "-", "mk of the block the particle came from"),
     "type": (np.uint8, None, "-", "0 fixed, 1 moving, 2 floating, 3 fluid, 4 inout buffer"),
+    "normal": (np.float32, 3, "m", "mDBC (case files only): vector from a boundary particle to "
+               "the boundary limit; the ghost node is at pos + 2 normal; 0 for fluid and for "
+               "particles without a normal"),
 }
 REQUIRED_FIELDS = ("pos", "vel", "rho", "idp", "mk", "type")
 

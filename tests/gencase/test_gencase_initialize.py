@@ -131,14 +131,16 @@ def test_switched_off_initialize_is_ignored(tmp_path, capsys):
     assert "initialize" not in case.blocks
 
 
-def test_normals_stay_for_the_solver(tmp_path, capsys):
+def test_boundnormal_set_is_applied_by_gencase(tmp_path, capsys):
+    """<boundnormal_*> become the case's normals (tests/gencase/test_gencase_normals.py):
+    nothing of <initialize> is left for the solver."""
     code, case, s = build(tmp_path, '<initialize><fluidvelocity mkfluid="0">'
                           '<direction x="1" y="0" z="0" /><velocity v="2" /></fluidvelocity>'
                           '<boundnormal_set mkbound="0"><normal x="1" y="0" z="0" />'
                           "</boundnormal_set></initialize>", capsys)
     assert code == 0
-    kept = case.blocks["initialize"]
-    assert [c.tag for c in kept.children] == ["boundnormal_set"]
+    assert "initialize" not in case.blocks
+    assert case.particles["normal"].shape == case.particles["pos"].shape
 
 
 @pytest.mark.parametrize("special, needle", [

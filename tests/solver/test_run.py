@@ -171,10 +171,12 @@ def test_unsupported_blocks_exit_2(tmp_path, capsys, block, what):
     assert what in open(tmp_path / "Run.out").read()
 
 
-def test_mdbc_refused(tmp_path, capsys):
+def test_mdbc_without_normals_exit_2(tmp_path, capsys):
     case = small_dambreak(Boundary=2)
     assert cb.run_cli(case, tmp_path, "--tmax", "0.01") == 2
-    assert "mDBC" in capsys.readouterr().err
+    err = capsys.readouterr().err
+    assert "mDBC" in err and "normals" in err and "<boundnormal_plane>" in err
+    assert not os.path.exists(tmp_path / "data" / "Part_0000.h5")
 
 
 def _spawn(outdir, *args):

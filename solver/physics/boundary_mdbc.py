@@ -1,0 +1,229 @@
+"""Modified dynamic boundary condition (mDBC, ``Boundary=2``), English et al. (2022),
+Comp. Part. Mech. 9:1 (PHYSICS.md section 5; DualSPHysics v5.4 ``JSphCpu_mdbc.cpp:
+InteractionMdbcCorrectionT2``, ``JSphCpuSingle::MdbcBoundCorrection``).
+
+Each boundary particle b with a normal n_b (case dataset ``normal``: the vector from the
+particle to the boundary limit [m]) has a ghost node r_g = r_b + 2 n_b inside the fluid.  Before
+every interaction except the Symplectic corrector (DualSPHysics's ``MdbcCorrector`` is
+false), rho_b is replaced by the fluid density extrapolated from r_g with the first-order
+corrected interpolation of Liu & Liu (2006), over fluid and buffer neighbours f within 2h of
+r_g (r = r_g - r_f, float32; V_f = m_f / rho_f):
+
+    b = (sum m_f W, sum m_f grad W)                                  (3 in 2-D with x, z; 4 in 3-D)
+    A = sum V_f [[W, r^T W], [grad W, grad W r^T]]                    (accumulated in float64)
+    |det A| >= 1e-3:  (rho_g, c) = A^-1 b,  grad rho_g = -c,  rho_b = rho_g + grad rho_g . (r_b - r_g)
+    else A_11 > 0:     rho_b = sum m_f W / sum V_f W                  (Shepard)
+    else:              rho_b = rho0                                   (no fluid neighbour)
+
+``SlipMode`` 1 (the only mode here): the boundary velocity stays the DBC one (0, or the
+motion velocity).  Everything else is DBC (``physics/boundary_dbc.py``): the continuity
+equation of the boundary particles and the clamp rho_b >= rho0 after each update, the fluid
+interaction with m_b, p_b = B((rho_b/rho0)^gamma - 1) and v_b; density diffusion type 1
+includes the boundary pairs (with DBC it is switched off for a particle with a boundary
+neighbour; PHYSICS.md section 3).  Particles with n_b = 0 keep their DBC density.
+
+DualSPHysics 5.0 (``InteractionMdbcCorrectionT2`` of v5.0.112) computes the same for
+SlipMode 1 with its default ``MdbcThreshold`` 0 (the test ``sum V_f W >= 0`` always holds);
+its SlipMode 2 (no-slip) is v = 2 v_motion - v_ghost (Shepard), v5.4 replaced it with the
+pressure-cloning mDBC2 of SlipModes 2 and 3, which FlumeSPH does not implement (exit 2).
+
+Units: positions m, density kg/m^3, masses kg.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import warp as wp
+
+from ..errors import InputError
+from ..kernels import kernel_fac, kernel_w
+from ..neighbours import CellGrid, cell_hi, cell_lo, cell_linear
+from ..state import Consts
+
+DETERM_LIMIT = 1.0e-3     # float 1e-3f in DualSPHysics, compared in double
+TYPE_MOVING, TYPE_FLOATING = 1, 2
+
+_CACHE = {}
+
+
+def make_correction(kernel: int, dim: int, periodic: bool):
+    """The mDBC density correction kernel for ``kernel`` (1 cubic, 2 Wendland) and ``dim``
+    (one CPU/CUDA source, specialised at compile time; cached)."""
+    key = (int(kernel), int(dim), bool(periodic))
+    if key in _CACHE:
+        return _CACHE[key]
+    KER, DIM, PERIODIC = key
+
+    @wp.kernel(enable_backward=False, module="unique")
+    def mdbc_correct(c: Consts, grid: CellGrid, images: wp.array(dtype=wp.vec3d), nimg: int,
+                     ictl: wp.array(dtype=wp.int32), pos: wp.array(dtype=wp.vec3d),
+                     rho: wp.array(dtype=float), ptype: wp.array(dtype=wp.uint8),
+                     normal: wp.array(dtype=wp.vec3)):
+        i = wp.tid()
+        if ictl[1] != 0 or i >= ictl[0]:
+            return
+        if int(ptype[i]) >= 2:
+            return
+        nb = normal[i]
+        if nb[0] == 0.0 and nb[1] == 0.0 and nb[2] == 0.0:
+            return
+        gvec = nb * 2.0
+        xg = pos[i] + wp.vec3d(gvec)
+        h = c.h
+        rhos = float(0.0)
+        grho = wp.vec3(0.0, 0.0, 0.0)
+        # matrix A (rows W, dW/dx, dW/dy, dW/dz; columns 1, rx, ry, rz): float32 products
+        # summed in float64, as DualSPHysics's tmatrix3d/tmatrix4d (one variable each: a
+        # tuple assignment of one value would make them one variable in Warp)
+        a00 = wp.float64(0.0)
+        a01 = wp.float64(0.0)
+        a02 = wp.float64(0.0)
+        a03 = wp.float64(0.0)
+        a10 = wp.float64(0.0)
+        a11 = wp.float64(0.0)
+        a12 = wp.float64(0.0)
+        a13 = wp.float64(0.0)
+        a20 = wp.float64(0.0)
+        a21 = wp.float64(0.0)
+        a22 = wp.float64(0.0)
+        a23 = wp.float64(0.0)
+        a30 = wp.float64(0.0)
+        a31 = wp.float64(0.0)
+        a32 = wp.float64(0.0)
+        a33 = wp.float64(0.0)
+        nim = int(1)
+        if wp.static(PERIODIC):
+            nim = nimg
+        for im in range(nim):
+            q = xg
+            if wp.static(PERIODIC):
+                q = xg + images[im]
+                if im > 0:
+                    if q[0] < c.dom_lo[0] - wp.float64(2.0 * h) or q[0] > c.dom_hi[0] + wp.float64(2.0 * h):
+                        continue
+                    if q[1] < c.dom_lo[1] - wp.float64(2.0 * h) or q[1] > c.dom_hi[1] + wp.float64(2.0 * h):
+                        continue
+                    if q[2] < c.dom_lo[2] - wp.float64(2.0 * h) or q[2] > c.dom_hi[2] + wp.float64(2.0 * h):
+                        continue
+            lo = cell_lo(grid, q)
+            hi = cell_hi(grid, q)
+            for cz in range(lo[2], hi[2] + 1):
+                for cy in range(lo[1], hi[1] + 1):
+                    c0 = cell_linear(grid, lo[0], cy, cz)
+                    for cc in range(c0, c0 + hi[0] - lo[0] + 1):
+                        for j in range(grid.cell_start[cc], grid.cell_end[cc]):
+                            tj = int(ptype[j])
+                            if tj != 3 and tj != 4:
+                                continue
+                            d = q - pos[j]
+                            dr = wp.vec3(float(d[0]), float(d[1]), float(d[2]))
+                            rr2 = wp.dot(dr, dr)
+                            if rr2 > c.h4sq:
+                                continue
+                            r = wp.sqrt(rr2)
+                            w = kernel_w(r, h, KER, DIM)
+                            fac = float(0.0)
+                            if r > 0.0:
+                                fac = kernel_fac(r, h, KER, DIM)
+                            g = fac * dr
+                            vol = c.mf / rho[j]
+                            rhos += c.mf * w
+                            grho += c.mf * g
+                            vw = w * vol
+                            vg = g * vol
+                            a00 += wp.float64(vw)
+                            a01 += wp.float64(dr[0] * vw)
+                            a03 += wp.float64(dr[2] * vw)
+                            a10 += wp.float64(vg[0])
+                            a11 += wp.float64(dr[0] * vg[0])
+                            a13 += wp.float64(dr[2] * vg[0])
+                            a30 += wp.float64(vg[2])
+                            a31 += wp.float64(dr[0] * vg[2])
+                            a33 += wp.float64(dr[2] * vg[2])
+                            if wp.static(DIM == 3):
+                                a02 += wp.float64(dr[1] * vw)
+                                a12 += wp.float64(dr[1] * vg[0])
+                                a20 += wp.float64(vg[1])
+                                a21 += wp.float64(dr[0] * vg[1])
+                                a22 += wp.float64(dr[1] * vg[1])
+                                a23 += wp.float64(dr[2] * vg[1])
+                                a32 += wp.float64(dr[1] * vg[2])
+        dpos = -gvec
+        rhof = c.rho0
+        if wp.static(DIM == 2):
+            a3 = wp.mat33d(a00, a01, a03, a10, a11, a13, a30, a31, a33)
+            det = wp.determinant(a3)
+            if wp.abs(det) >= wp.float64(DETERM_LIMIT):
+                inv = wp.inverse(a3)
+                r0 = wp.float64(rhos)
+                gx = wp.float64(grho[0])
+                gz = wp.float64(grho[2])
+                rg = float(inv[0, 0] * r0 + inv[0, 1] * gx + inv[0, 2] * gz)
+                grx = -float(inv[1, 0] * r0 + inv[1, 1] * gx + inv[1, 2] * gz)
+                grz = -float(inv[2, 0] * r0 + inv[2, 1] * gx + inv[2, 2] * gz)
+                rhof = rg + grx * dpos[0] + grz * dpos[2]
+            elif a00 > wp.float64(0.0):
+                rhof = float(wp.float64(rhos) / a00)
+        else:
+            a = wp.mat44d(a00, a01, a02, a03, a10, a11, a12, a13, a20, a21, a22, a23,
+                          a30, a31, a32, a33)
+            det4 = wp.determinant(a)
+            if wp.abs(det4) >= wp.float64(DETERM_LIMIT):
+                inv4 = wp.inverse(a)
+                b4 = wp.vec4d(wp.float64(rhos), wp.float64(grho[0]), wp.float64(grho[1]),
+                              wp.float64(grho[2]))
+                s = inv4 * b4
+                rhof = float(s[0]) - float(s[1]) * dpos[0] - float(s[2]) * dpos[1] \
+                    - float(s[3]) * dpos[2]
+            elif a00 > wp.float64(0.0):
+                rhof = float(wp.float64(rhos) / a00)
+        rho[i] = rhof
+
+    _CACHE[key] = mdbc_correct
+    return mdbc_correct
+
+
+def check_mdbc(prm: dict, case, motion_table) -> np.ndarray:
+    """The case's normals (N, 3) float32 [m] for Boundary=2, or InputError (exit 2) naming
+    what to add or change."""
+    parts = case.particles
+    if parts.get("normal") is None:
+        raise InputError("Boundary=2 (mDBC) needs boundary normals and the case has none",
+                         valid="add <casedef><normals> with <norplane>/<norsphere>/"
+                         "<norcylinder>/<norset>, or <execution><special><initialize> with "
+                         "<boundnormal_plane>/<boundnormal_sphere>/<boundnormal_cylinder>/"
+                         "<boundnormal_set>, and run gencase again")
+    missing = case.constants.get("normals_missing")
+    if missing:
+        raise InputError(f"Boundary=2 (mDBC): gencase did not compute these normals: {missing}",
+                         valid="give the normals with <norplane>/<norsphere>/<norcylinder>/"
+                         "<norset> in <casedef><normals>, or run with --boundary 1 (DBC)")
+    normal = np.asarray(parts["normal"], np.float32).reshape(-1, 3)
+    slip = int(prm["SlipMode"])
+    if slip != 1:
+        raise InputError(f"SlipMode={slip} (mDBC {'no-slip' if slip == 2 else 'free-slip'}, "
+                         "DualSPHysics v5.4's mDBC2 with pressure cloning) is not supported",
+                         valid="SlipMode 1 (DBC velocity 0)")
+    if int(prm.get("NoPenetration", 0)) != 0:
+        raise InputError("NoPenetration=1 applies to SlipMode 2 and 3 only, which are not "
+                         "supported", valid="NoPenetration 0")
+    types = np.asarray(parts["type"])
+    has_n = np.any(normal != 0, axis=1)
+    if np.any(has_n & (types == TYPE_FLOATING)):
+        raise InputError("mDBC normals on floating particles (v5.2+ mDBC of floating bodies) "
+                         "are not supported", valid="give normals to fixed and moving "
+                         "boundaries only (the floating bodies then use DBC)")
+    if motion_table is not None and np.any(has_n & (types == TYPE_MOVING)) and \
+            any(s.kind in (3, 4, 6) for s in motion_table.segments):
+        raise InputError("mDBC with rotating motions (mvrot, mvrotace, mvrotsinu) is not "
+                         "supported: the normals would have to turn with the body",
+                         valid="translating motions (mvrect, mvrectace, mvrectsinu), or "
+                         "Boundary=1")
+    return normal
+
+
+def launch_correction(sim):
+    """The correction pass over the boundary particles (arrays in cell order)."""
+    wp.launch(sim.mdbc_kernel, dim=sim.capacity,
+              inputs=[sim.consts, sim.grid, sim.images, int(sim.images.shape[0]), sim.ictl,
+                      sim.p.pos, sim.p.rho, sim.p.type, sim.normal], device=sim.device)
