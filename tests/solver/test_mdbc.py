@@ -1,0 +1,163 @@
+"""mDBC (physics/boundary_mdbc.py): the ghost-node correction against its analytic
+properties, the restart, and the exit-2 refusals."""
+
+import os
+
+import numpy as np
+import pytest
+import warp as wp
+
+import casebuild as cb
+from sphsolver.io import XmlNode, list_parts, read_part
+from sphsolver.physics.boundary_mdbc import launch_correction
+from sphsolver.run import Simulation, resolved_parameters
+
+DP = 0.02
+
+
+def wall_case(dim=2, rho_of=lambda p: 1000.0 + 0.0 * p[:, 2], gap_rows=0, **params):
+    """A flat wall of 3 layers (z = -dp..-3dp, interface at z = -dp/2) under a fluid block
+    0.3 m wide and 6 rows deep with density rho_of(pos); normals to the interface."""
+    hi = (0.3, 0.3 if dim == 3 else 0.0, 0.1)
+    fluid = cb.nodes((0.0, 0.0, gap_rows * DP), hi, DP, dim)
+    bound = cb.nodes((-0.06, -0.06 if dim == 3 else 0.0, -3 * DP),
+                     (0.36, 0.36 if dim == 3 else 0.0, -DP), DP, dim)
+    ctes = cb.constants(dim, DP, hswl=0.1)
+    case = cb.make_case("wall", ctes, bound, fluid, dict({"Boundary": 2}, **params),
+                        hydrostatic=False)
+    p = case.particles
+    fl = p["type"] == 3
+    p["rho"][fl] = rho_of(p["pos"][fl]).astype(np.float32)
+    normal = np.zeros_like(p["pos"], dtype=np.float32)
+    b = p["type"] < 2
+    normal[b, 2] = -0.5 * DP - p["pos"][b, 2]
+    p["normal"] = normal
+    return case
+
+
+def corrected(case):
+    sim = Simulation(case, "cpu", resolved_parameters(case, {}))
+    sim.initialise()
+    launch_correction(sim)
+    wp.synchronize()
+    s = sim.snapshot()
+    return s["pos"], s["rho"], s["type"]
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_linear_density_is_extrapolated_exactly(dim):
+    """First-order correction: for rho = 1000 + 50 z - 20 x in the fluid, the boundary
+    particles whose ghost node has a full neighbourhood get rho(r_b) (to float32)."""
+    f = lambda p: 1000.0 + 50.0 * p[:, 2] - 20.0 * p[:, 0]
+    pos, rho, t = corrected(wall_case(dim, f))
+    inner = (t == 0) & (pos[:, 0] > 0.08) & (pos[:, 0] < 0.22) & (pos[:, 2] > -2.5 * DP)
+    if dim == 3:
+        inner &= (pos[:, 1] > 0.08) & (pos[:, 1] < 0.22)
+    assert inner.sum() >= (8 if dim == 2 else 40)
+    np.testing.assert_allclose(rho[inner], f(pos[inner]), atol=2e-3)
+    # a Shepard average would give the mean density around the ghost node instead
+    assert np.abs(rho[inner] - 1000.0).max() > 0.5
+
+
+def test_no_fluid_gives_rho0_and_one_row_gives_shepard():
+    """Fluid lifted 2 rows (first row at z = 0.04) with rho = 1000 + 50 z: the ghost nodes
+    of the top wall layer (z = 0) see that one row only (A is singular): Shepard, the
+    row's density 1002, not the extrapolated 999 at z = -0.02; the wall column at x = 0.36,
+    0.06 m from the fluid (> 2h), keeps rho0."""
+    pos, rho, t = corrected(wall_case(2, lambda p: 1000.0 + 50.0 * p[:, 2], gap_rows=2))
+    b = t == 0
+    far = b & (pos[:, 0] > 0.355)
+    assert far.sum() == 3 and np.all(rho[far] == 1000.0)
+    top = b & (pos[:, 2] > -1.5 * DP) & (pos[:, 0] > 0.1) & (pos[:, 0] < 0.2)
+    np.testing.assert_allclose(rho[top], 1002.0, atol=1e-3)
+
+
+def test_restart_is_bitwise_identical(tmp_path):
+    case = wall_case(2, lambda p: 1000.0 + 0.0 * p[:, 2], StepAlgorithm=2, DensityDT=1)
+    a, b = tmp_path / "a", tmp_path / "b"
+    args = ["--tmax", "0.03", "--tout", "0.01", "--stable"]
+    assert cb.run_cli(case, a, *args) == 0
+    cb.write(case, b)
+    assert cb.run_cli(case, b, *args, "--restart", str(a / "data" / "Part_0001.h5")) == 0
+    pa = [read_part(p) for p in list_parts(a)]
+    pb = [read_part(p) for p in list_parts(b)]
+    assert len(pb) == 2
+    for (xa, ta), (xb, tb) in zip(pa[2:], pb):
+        assert ta["time"] == tb["time"]
+        for k in ("pos", "vel", "rho"):
+            assert np.array_equal(xa[k], xb[k]), k
+    # the correction acted: the wall under the fluid is above rho0 after the first step
+    x, _ = pa[1]
+    assert x["rho"][x["type"] == 0].max() > 1000.5
+
+
+@pytest.mark.parametrize("change, needle", [
+    ({"SlipMode": 2}, "SlipMode=2"),
+    ({"SlipMode": 3}, "SlipMode=3"),
+    ({"NoPenetration": 1}, "NoPenetration"),
+])
+def test_unsupported_options_exit_2(tmp_path, capsys, change, needle):
+    case = wall_case(2, **change)
+    assert cb.run_cli(case, tmp_path, "--tmax", "0.01") == 2
+    err = capsys.readouterr().err
+    assert needle in err and ("SlipMode 1" in err or "NoPenetration 0" in err)
+
+
+def test_rotating_motion_with_normals_exit_2(tmp_path, capsys):
+    case = wall_case(2)
+    p = case.particles
+    p["type"][p["type"] == 0] = 1
+    case.mk_blocks[0].type = 1
+    X = lambda tag, ch=(), **a: XmlNode(tag=tag, attrib={k: str(v) for k, v in a.items()},
+                                        children=list(ch))
+    case.blocks["motion"] = X("motion", [X("objreal", [
+        X("begin", mov=1, start=0),
+        X("mvrot", [X("vel", ang=10), X("axisp1", x=0, y=0, z=0), X("axisp2", x=0, y=1, z=0)],
+          id=1, duration=1)], ref=0)])
+    assert cb.run_cli(case, tmp_path, "--tmax", "0.01") == 2
+    assert "rotating" in capsys.readouterr().err
+
+
+def _tank_normals(case, dp, width):
+    """Normals of the body_case tank walls (fixed particles) to their interfaces dp/2 inside."""
+    p = case.particles
+    n = np.zeros_like(p["pos"], dtype=np.float32)
+    x, z = p["pos"][:, 0], p["pos"][:, 2]
+    bot = (p["type"] == 0) & (z <= 1e-9)
+    left = (p["type"] == 0) & ~bot & (x <= 1e-9)
+    right = (p["type"] == 0) & ~bot & (x >= width - 1e-9)
+    n[bot, 2] = dp / 2 - z[bot]
+    n[left, 0] = dp / 2 - x[left]
+    n[right, 0] = width - dp / 2 - x[right]
+    p["normal"] = n
+    return n
+
+
+def test_floating_body_in_an_mdbc_tank(tmp_path):
+    """A floating box (density 500, no normals: it keeps DBC, as in DualSPHysics 5.0) in a
+    tank with mDBC walls: the run works and the body moves about as in the DBC tank over
+    0.1 s (6.7 mm down; within 1 mm: the boundary condition changes the pressure field a
+    little everywhere), while the walls take their densities from the fluid.  A sanity
+    check of the combination, not a comparison with DualSPHysics."""
+    from test_floating import body_case
+    runs = {}
+    for bnd in (1, 2):
+        case = body_case(params={"Boundary": bnd})
+        _tank_normals(case, 0.02, 0.6)
+        out = tmp_path / f"b{bnd}"
+        assert cb.run_cli(case, out, "--tmax", "0.1", "--tout", "0.05") == 0
+        runs[bnd] = [read_part(p) for p in list_parts(out)]
+    zc = {b: np.array([at["floating_center"][0][2] for _, at in r]) for b, r in runs.items()}
+    assert abs(zc[2][-1] - zc[2][0]) > 5e-3          # it moves
+    np.testing.assert_allclose(zc[2], zc[1], atol=1e-3)
+    a, _ = runs[2][-1]
+    assert a["rho"][a["type"] == 0].max() > 1001.0     # corrected from the fluid
+
+
+def test_normals_on_floating_particles_exit_2(tmp_path, capsys):
+    from test_floating import body_case
+    case = body_case(params={"Boundary": 2})
+    n = _tank_normals(case, 0.02, 0.6)
+    n[case.particles["type"] == 2, 2] = 0.01
+    assert cb.run_cli(case, tmp_path, "--tmax", "0.01") == 2
+    assert "floating" in capsys.readouterr().err
