@@ -87,7 +87,8 @@ from .io import (TYPE_FLOATING, TYPE_FLUID, empty_excluded, part_index, part_nam
 from .io.case import open_checked
 from .io.part import PART_FORMAT
 from .neighbours import grid_box
-from .physics.boundary_mdbc import check_mdbc, launch_correction, make_correction
+from .physics.boundary_mdbc import (check_mdbc, launch_correction, launch_rotation,
+                                    make_correction)
 from .physics.motion import Motion, parse_motion
 from .domain import simulation_domain
 from .physics.periodic import periodic_axes, periodic_setup
@@ -103,7 +104,7 @@ from .state import (FAIL_NAMES, HALT_OUTPUT, HALT_TMAX, I_DTMIN_ADJ, I_EXCL_MOV,
 HANDLED_BLOCKS = {"motion", "inout", "periodic", "shifting", "simulationdomain", "floatings"}
 INFO_BLOCKS = {"initials": "applied by gencase to the initial particles",
                "gauges": "not computed during the run (use measuretool on the parts)",
-               "normals": "used only by mDBC"}
+               "normals": "computed by gencase into the case's normals (mDBC)"}
 UNSUPPORTED_BLOCKS = {"floating": "floating bodies (a <floating> outside <floatings>)",
                       "chrono": "Chrono coupling", "moordyn": "MoorDyn moorings",
                       "moordynplus": "MoorDyn moorings", "mphase": "multiphase flow",
@@ -239,7 +240,7 @@ class Simulation:
         # mDBC (physics/boundary_mdbc.py): normals checked here, the correction kernel below
         self.mdbc = int(prm["Boundary"]) == 2
         if self.mdbc:
-            normal = check_mdbc(prm, case, self.motion_table)
+            normal = check_mdbc(prm, case)
             nb = int(np.sum(np.asarray(case.particles["type"]) < 2))
             nn = int(np.sum(np.any(normal != 0, axis=1)))
             self.notes.append(f"mDBC (SlipMode 1): {nn} of {nb} fixed/moving boundary particles "
@@ -516,6 +517,8 @@ class Simulation:
         if self.motion is not None:
             self.motion.launch(self.capacity, self.tctl, self.ictl, self.p.pos, self.p.vel,
                                self.p.type, self.p.mk)
+            if self.mdbc:
+                launch_rotation(self)
 
     def _timed(self, name):
         """Phase timer hook (bench/solver_bench.py --kernels): a context manager per phase

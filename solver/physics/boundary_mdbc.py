@@ -20,7 +20,9 @@ motion velocity).  Everything else is DBC (``physics/boundary_dbc.py``): the con
 equation of the boundary particles and the clamp rho_b >= rho0 after each update, the fluid
 interaction with m_b, p_b = B((rho_b/rho0)^gamma - 1) and v_b; density diffusion type 1
 includes the boundary pairs (with DBC it is switched off for a particle with a boundary
-neighbour; PHYSICS.md section 3).  Particles with n_b = 0 keep their DBC density.
+neighbour; PHYSICS.md section 3).  Particles with n_b = 0 keep their DBC density.  The
+normals of moving particles turn with the rotations of their motion (:func:`rotate_normals`);
+floating particles with normals are refused (exit 2; v5.0 ignores them, v5.2+ corrects them).
 
 DualSPHysics 5.0 (``InteractionMdbcCorrectionT2`` of v5.0.112) computes the same for
 SlipMode 1 with its default ``MdbcThreshold`` 0 (the test ``sum V_f W >= 0`` always holds);
@@ -39,6 +41,7 @@ from ..errors import InputError
 from ..kernels import kernel_fac, kernel_w
 from ..neighbours import CellGrid, cell_hi, cell_lo, cell_linear
 from ..state import Consts
+from .motion import MotionSeg, _angle, _rotate
 
 DETERM_LIMIT = 1.0e-3     # float 1e-3f in DualSPHysics, compared in double
 TYPE_MOVING, TYPE_FLOATING = 1, 2
@@ -183,7 +186,7 @@ def make_correction(kernel: int, dim: int, periodic: bool):
     return mdbc_correct
 
 
-def check_mdbc(prm: dict, case, motion_table) -> np.ndarray:
+def check_mdbc(prm: dict, case) -> np.ndarray:
     """The case's normals (N, 3) float32 [m] for Boundary=2, or InputError (exit 2) naming
     what to add or change."""
     parts = case.particles
@@ -213,13 +216,50 @@ def check_mdbc(prm: dict, case, motion_table) -> np.ndarray:
         raise InputError("mDBC normals on floating particles (v5.2+ mDBC of floating bodies) "
                          "are not supported", valid="give normals to fixed and moving "
                          "boundaries only (the floating bodies then use DBC)")
-    if motion_table is not None and np.any(has_n & (types == TYPE_MOVING)) and \
-            any(s.kind in (3, 4, 6) for s in motion_table.segments):
-        raise InputError("mDBC with rotating motions (mvrot, mvrotace, mvrotsinu) is not "
-                         "supported: the normals would have to turn with the body",
-                         valid="translating motions (mvrect, mvrectace, mvrectsinu), or "
-                         "Boundary=1")
     return normal
+
+
+@wp.kernel
+def rotate_normals(segs: wp.array(dtype=MotionSeg), obj_first: wp.array(dtype=wp.int32),
+                   obj_count: wp.array(dtype=wp.int32), mk_to_obj: wp.array(dtype=wp.int32),
+                   tctl: wp.array(dtype=wp.float64), ictl: wp.array(dtype=wp.int32),
+                   ptype: wp.array(dtype=wp.uint8), mk: wp.array(dtype=wp.uint16),
+                   normal: wp.array(dtype=wp.vec3)):
+    """The normals of moving particles turn with the rotations of their motion over
+    [t, t + dt] (DualSPHysics ``MoveMatBound``: the ghost point moves with the body, so
+    n <- R n); translations leave them unchanged.  Launched with the motion."""
+    i = wp.tid()
+    if ictl[1] != 0 or i >= ictl[0]:
+        return
+    if ptype[i] != wp.uint8(TYPE_MOVING):
+        return
+    o = mk_to_obj[int(mk[i])]
+    if o < 0:
+        return
+    t = tctl[0]
+    tb = t + tctl[1]
+    n = wp.vec3d(normal[i])
+    zero = wp.vec3d(wp.float64(0.0), wp.float64(0.0), wp.float64(0.0))
+    turned = int(0)
+    for k in range(obj_first[o], obj_first[o] + obj_count[o]):
+        sg = segs[k]
+        ta = wp.max(t, sg.t0)
+        te = wp.min(tb, sg.t1)
+        if te > ta:
+            if sg.kind == 3 or sg.kind == 4 or sg.kind == 6:
+                n = _rotate(n, zero, sg.p2 - sg.p1,
+                            _angle(sg, te - sg.t0) - _angle(sg, ta - sg.t0))
+                turned = 1
+    if turned == 1:
+        normal[i] = wp.vec3(n)
+
+
+def launch_rotation(sim):
+    """After the motion of a step (the same [t, t + dt])."""
+    m = sim.motion
+    wp.launch(rotate_normals, dim=sim.capacity,
+              inputs=[m.segs, m.first, m.count, m.mk_to_obj, sim.tctl, sim.ictl, sim.p.type,
+                      sim.p.mk, sim.normal], device=sim.device)
 
 
 def launch_correction(sim):

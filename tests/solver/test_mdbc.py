@@ -103,7 +103,9 @@ def test_unsupported_options_exit_2(tmp_path, capsys, change, needle):
     assert needle in err and ("SlipMode 1" in err or "NoPenetration 0" in err)
 
 
-def test_rotating_motion_with_normals_exit_2(tmp_path, capsys):
+def test_normals_turn_with_a_rotating_motion(tmp_path):
+    """A wall under mvrot (90 deg/s about y through (0.15, 0, 0.05)): after the run the
+    ghost point pos + n of every moving particle has turned as the particles did."""
     case = wall_case(2)
     p = case.particles
     p["type"][p["type"] == 0] = 1
@@ -112,10 +114,28 @@ def test_rotating_motion_with_normals_exit_2(tmp_path, capsys):
                                         children=list(ch))
     case.blocks["motion"] = X("motion", [X("objreal", [
         X("begin", mov=1, start=0),
-        X("mvrot", [X("vel", ang=10), X("axisp1", x=0, y=0, z=0), X("axisp2", x=0, y=1, z=0)],
-          id=1, duration=1)], ref=0)])
-    assert cb.run_cli(case, tmp_path, "--tmax", "0.01") == 2
-    assert "rotating" in capsys.readouterr().err
+        X("mvrot", [X("vel", ang=90), X("axisp1", x=0.15, y=0, z=0.05),
+                    X("axisp2", x=0.15, y=1, z=0.05)], id=1, duration=1,
+          anglesunits="degrees")], ref=0)])
+    cb.set_domain(case, (-0.3, 0.0, -0.3), (0.6, 0.0, 0.4))
+    assert cb.run_cli(case, tmp_path, "--tmax", "0.02", "--tout", "0.02") == 0
+    from sphsolver.run import read_restart
+    a, at, _ = read_restart(list_parts(tmp_path)[-1])
+    mv = a["type"] == 1
+    c = np.array([0.15, 0.0, 0.05])
+    th = np.radians(90.0) * at["time"]
+    best = None
+    for sgn in (1, -1):      # the sense of the rotation, from the particles themselves
+        R = np.array([[np.cos(th), 0, sgn * np.sin(th)], [0, 1, 0],
+                      [-sgn * np.sin(th), 0, np.cos(th)]])
+        err = np.abs((p["pos"][mv] - c) @ R.T + c - a["pos"][mv]).max()
+        if best is None or err < best[0]:
+            best = (err, R)
+    err, R = best
+    assert err < 1e-9 and th > 0.02
+    n0 = p["normal"][mv].astype(float)
+    np.testing.assert_allclose(a["normal"][mv], n0 @ R.T, atol=1e-7)
+    assert np.abs(a["normal"][mv][:, 0]).max() > 1e-4       # it really turned
 
 
 def _tank_normals(case, dp, width):
