@@ -87,8 +87,8 @@ from .io import (TYPE_FLOATING, TYPE_FLUID, empty_excluded, part_index, part_nam
 from .io.case import open_checked
 from .io.part import PART_FORMAT
 from .neighbours import grid_box
-from .physics.boundary_mdbc import (check_mdbc, launch_correction, launch_rotation,
-                                    make_correction)
+from .physics.boundary_mdbc import (case_normals_by_idp, check_mdbc, launch_correction,
+                                    launch_rotation, make_correction)
 from .physics.motion import Motion, parse_motion
 from .domain import simulation_domain
 from .physics.periodic import periodic_axes, periodic_setup
@@ -382,7 +382,10 @@ class Simulation:
         if self.cfg.visco == 2:
             put(self.integ.tau, rs.get("tau", np.zeros((n, 6))), np.float32, (6,))
         if self.mdbc:
-            put(self.normal, rs.get("normal", parts.get("normal")), np.float32, (3,))
+            normal = rs.get("normal", parts.get("normal"))
+            if normal is None:      # particles from the inout hook: the case's normals by idp
+                normal = case_normals_by_idp(self.case, parts["idp"])
+            put(self.normal, normal, np.float32, (3,))
         ictl = np.zeros(ICTL_SIZE, np.int32)
         tctl = np.zeros(TCTL_SIZE, np.float64)
         ictl[I_NP] = n

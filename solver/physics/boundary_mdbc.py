@@ -219,6 +219,24 @@ def check_mdbc(prm: dict, case) -> np.ndarray:
     return normal
 
 
+def case_normals_by_idp(case, idp) -> np.ndarray:
+    """The case's normals (N, 3) float32 of the particles ``idp`` (0 for ids the case does
+    not have: particles created during the run, which are fluid)."""
+    cn = np.asarray(case.particles["normal"], np.float32).reshape(-1, 3)
+    cid = np.asarray(case.particles["idp"], np.int64)
+    ids = np.asarray(idp, np.int64)
+    out = np.zeros((ids.size, 3), np.float32)
+    if cid.size == 0:
+        return out
+    lut = np.full(int(cid.max()) + 1, -1, np.int64)
+    lut[cid] = np.arange(cid.size)
+    k = np.full(ids.size, -1, np.int64)
+    known = ids < lut.size
+    k[known] = lut[ids[known]]
+    out[k >= 0] = cn[k[k >= 0]]
+    return out
+
+
 @wp.kernel
 def rotate_normals(segs: wp.array(dtype=MotionSeg), obj_first: wp.array(dtype=wp.int32),
                    obj_count: wp.array(dtype=wp.int32), mk_to_obj: wp.array(dtype=wp.int32),

@@ -1,6 +1,6 @@
 """The DualSPHysics inlet/outlet examples (reference/dualsphysics/examples/inletoutlet__*/v5.4)
 run through gencase -> sphsolver on the CPU at a coarse dp and a short tmax, unchanged
-(Boundary=2 (mDBC) cases with --boundary 1: this solver has DBC only).  Checked: both
+(the Boundary=2 cases with mDBC, their normals from <normals><norplane>).  Checked: both
 programs succeed, the zones are logged in Run.out, buffer particles exist in every part and
 the particle balance holds (particles = start + created - removed - excluded)."""
 
@@ -27,19 +27,16 @@ CASES = [
     ("inletoutlet__05_ShapesInlet3D", "CaseShapesInlet3D_Def.xml", 0.05, 0.01, []),
     ("inletoutlet__05_ShapesInlet3D", "CaseAngleInlet3D_Def.xml", 0.004, 0.002, []),
     ("inletoutlet__06_Box4Inlet3D", "CaseBox4Inlet3D_Def.xml", 0.07, 0.01, []),
-    ("inletoutlet__08_ImpingingJet", "CaseJet2D_Def.xml", 0.002, 0.002, ["--boundary", "1"]),
-    # mDBC in the XML, run with DBC; gencase applies its <initialize><fluidvelocity>
-    ("inletoutlet__02_OpenChannel", "CaseOpenChannel_Re100_Def.xml", 0.08, 0.01,
-     ["--boundary", "1"]),
+    ("inletoutlet__08_ImpingingJet", "CaseJet2D_Def.xml", 0.002, 0.002, []),
+    # gencase applies its <initialize><fluidvelocity>
+    ("inletoutlet__02_OpenChannel", "CaseOpenChannel_Re100_Def.xml", 0.08, 0.01, []),
     # a floating box (relativeweight 0.9) between a reversing inlet and an outlet
     ("inletoutlet__03_ReverseFlow", "CaseReverseFlow_Def.xml", 0.05, 0.01, []),
     # periodic in x (XPeriodicIncZ present): the walls (mvrect 1 m/s) wrap around at the x
     # limits as in DualSPHysics; dp 0.02: at 0.04 the 4th inlet layer (x = -0.64) falls
     # outside the domain (walls from x = -0.6)
-    ("inletoutlet__01_FlowCylinder", "CaseFlowCylinder_Re020_Def.xml", 0.02, 0.03,
-     ["--boundary", "1"]),
-    ("inletoutlet__01_FlowCylinder", "CaseFlowCylinder_Re200_Def.xml", 0.02, 0.03,
-     ["--boundary", "1"]),
+    ("inletoutlet__01_FlowCylinder", "CaseFlowCylinder_Re020_Def.xml", 0.02, 0.03, []),
+    ("inletoutlet__01_FlowCylinder", "CaseFlowCylinder_Re200_Def.xml", 0.02, 0.03, []),
 ]
 # Examples that other parts of the toolchain cannot run yet (strict: they fail when fixed)
 NOT_YET = []

@@ -161,3 +161,24 @@ def test_sloshing_tank_wall_force(tmp_path):
     print("F_x mine vs DualSPHysics:", np.c_[ref[:, 0], got, ref[:, 1]])
     assert np.abs(got - ref[:, 1]).max() <= 0.03 * scale
     assert scale > 200      # rho0 g H^2 / 2 = 196 N/m plus the sloshing
+
+
+@pytest.mark.parametrize("folder, xml, dp, tmax, normals", [
+    ("mdbc__02_Poiseuille", "CasePoiseuilleLR_Def.xml", None, 0.002, "606 of 1010"),
+    ("mdbc__02_Poiseuille", "CasePoiseuilleHR_Def.xml", None, 0.0005, "2406 of 4010"),
+    ("mdbc__05_FlowCylinder", "CaseFlowFrCylinder_Re200_Def.xml", 0.02, 0.002, "of 1991"),
+])
+def test_mdbc_examples_start(tmp_path, folder, xml, dp, tmax, normals):
+    """DualSPHysics's mDBC examples run unchanged (coarse dp, a few steps) with mDBC; the
+    inlet/outlet ones with mDBC are in test_inout_examples.py; mdbc__04_Dambreak takes its
+    normals from shapes (exit 2, tests/gencase/test_gencase_normals.py)."""
+    from gencase.cli import main as gencase
+    from sphsolver.cli import main as sphsolver
+    out = tmp_path / "out"
+    extra = ["--dp", str(dp)] if dp else []
+    assert gencase([os.path.join(DATA, "examples", folder, xml), str(out), "--quiet",
+                    *extra]) == 0
+    assert sphsolver([str(out), "--device", "cpu", "--quiet", "--tmax", str(tmax),
+                      "--tout", str(tmax)]) == 0
+    log = open(out / "Run.out").read()
+    assert "mDBC (SlipMode 1)" in log and normals in log
