@@ -8,7 +8,7 @@ import pytest
 import warp as wp
 
 from sphsolver import division, integrators, interaction, neighbours
-from sphsolver.physics import floating
+from sphsolver.physics import boundary_mdbc, floating
 from sphsolver.state import Config
 
 
@@ -27,6 +27,7 @@ def _compile(module):
     Config(kernel=1, dim=2, visco=2, ddt=2, shift=2, periodic=True, stable=True),
     Config(kernel=2, dim=3, visco=2, ddt=1, shift=1, periodic=False, stable=False,
            floating=True),
+    Config(kernel=2, dim=2, visco=1, ddt=1, shift=0, periodic=False, stable=False, mdbc=True),
 ])
 def test_interaction_compiles_for_cuda(cfg):
     wp.init()
@@ -39,7 +40,9 @@ def test_solver_modules_compile_for_cuda():
     for m in (interaction.pack_kernel.module, division.keys32.module,
               integrators.symplectic_pre.module, neighbours.cell_ranges_kernel.module,
               integrators.make_symplectic_cor(True).module, integrators.make_verlet(True).module,
-              floating.ft_forces.module):
+              floating.ft_forces.module, boundary_mdbc.rotate_normals.module,
+              boundary_mdbc.make_correction(2, 2, False).module,
+              boundary_mdbc.make_correction(1, 3, True).module):
         assert _compile(m)
     for dt in (wp.vec3d, wp.vec3, wp.float32, wp.uint32, wp.uint16, wp.uint8, wp.int32,
                wp.spatial_vector):
