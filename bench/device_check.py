@@ -1,8 +1,12 @@
-"""Device check: imports Warp, runs a small kernel on cuda:0 and prints the card and versions.
+"""Device check: imports Warp, runs a small kernel on the device and prints it with versions.
 
-Run on the GPU machine: ``python bench/device_check.py``.  Exit 1 when no CUDA device works.
+    python bench/device_check.py                 # cuda:0 (the GPU machine)
+    python bench/device_check.py --device cpu    # the same check on Warp's CPU device
+
+Exit 1 when the device does not work or the result is wrong.
 """
 
+import argparse
 import sys
 
 import numpy as np
@@ -15,12 +19,15 @@ def saxpy(a: float, x: wp.array(dtype=float), y: wp.array(dtype=float)):
     y[i] = a * x[i] + y[i]
 
 
-def main() -> int:
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--device", default="cuda", help="cuda, cuda:N or cpu (default cuda)")
+    args = ap.parse_args(argv)
     wp.init()
-    if not wp.is_cuda_available():
+    if args.device.startswith("cuda") and not wp.is_cuda_available():
         print("no CUDA device available to Warp", file=sys.stderr)
         return 1
-    device = wp.get_device("cuda:0")
+    device = wp.get_device("cuda:0" if args.device == "cuda" else args.device)
     n = 1 << 20
     rng = np.random.default_rng(1)
     x_host = rng.random(n, dtype=np.float32)
@@ -29,8 +36,9 @@ def main() -> int:
     y = wp.array(y_host, dtype=float, device=device)
     wp.launch(saxpy, dim=n, inputs=[2.0, x, y], device=device)
     err = float(np.max(np.abs(y.numpy() - (2.0 * x_host + y_host))))
-    print(f"warp {wp.config.version}, device {device.name} ({device.alias}), "
-          f"sm_{device.arch}, {device.total_memory / 2**30:.1f} GiB, "
+    where = (f"sm_{device.arch}, {device.total_memory / 2**30:.1f} GiB" if device.is_cuda
+             else "host")
+    print(f"warp {wp.config.version}, device {device.name} ({device.alias}), {where}, "
           f"saxpy on {n} floats max error {err:.2e}")
     return 0 if err < 1e-6 else 1
 

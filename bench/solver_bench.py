@@ -266,8 +266,8 @@ def device_check(n_target, steps, device):
     dev = wp.get_device(device)
     case = numpy_dambreak(n_target)
     if not dev.is_cuda:
-        print("check: the device is the CPU; nothing to compare", flush=True)
-        return None
+        print("check: the device is the CPU, compared with itself (the check's code path only)",
+              flush=True)
     t0 = time.perf_counter()
     a, ta, sa = run_small(case, "cpu", steps)
     b, tb, sb = run_small(case, str(dev), steps)

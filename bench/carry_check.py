@@ -1,0 +1,71 @@
+"""Sizes of what each device call carries, against the 64 MiB a call may carry.
+
+A GPU machine with no package registry gets only what a call carries: the working tree
+(tracked and untracked-not-ignored files) plus the ignored paths named in the call.  Warp
+(~100 MB packed) takes two calls, so the plan of bench/README.md is
+
+    call 1: the tree + .oracle (DualSPHysics's binaries) + .whl/site_00   -> gpu_run.sh dsph
+    call 2: the tree + .whl/site_01 (+ .whl/mpi for the ranks stage)      -> card bench measure
+    call 3 and later: the tree alone (Warp stays installed while the machine is warm)
+
+This prints each call's size and exits 1 when one is over the limit or a part is missing.
+
+    python bench/carry_check.py
+"""
+
+from __future__ import annotations
+
+import glob
+import os
+import subprocess
+import sys
+
+LIMIT = 64 * 2**20
+REPO = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
+
+
+def tree_bytes() -> int:
+    names = subprocess.run(["git", "ls-files", "-z", "--cached", "--others", "--exclude-standard"],
+                           cwd=REPO, check=True, capture_output=True).stdout.decode().split("\0")
+    return sum(os.path.getsize(os.path.join(REPO, n)) for n in names
+               if n and os.path.isfile(os.path.join(REPO, n)))
+
+
+def path_bytes(pattern: str) -> tuple[int, list[str]]:
+    found = sorted(glob.glob(os.path.join(REPO, pattern)))
+    total = 0
+    for path in found:
+        if os.path.isdir(path):
+            total += sum(os.path.getsize(os.path.join(d, f))
+                         for d, _, files in os.walk(path) for f in files)
+        else:
+            total += os.path.getsize(path)
+    return total, [os.path.relpath(p, REPO) for p in found]
+
+
+def main() -> int:
+    tree = tree_bytes()
+    oracle, _ = path_bytes(".oracle")
+    mpi, _ = path_bytes(".whl/mpi")
+    parts = {p: path_bytes(p)[0] for p in (".whl/site_00", ".whl/site_01")}
+    calls = [("1", {"tree": tree, ".oracle": oracle, ".whl/site_00": parts[".whl/site_00"]}),
+             ("2", {"tree": tree, ".whl/site_01": parts[".whl/site_01"], ".whl/mpi": mpi}),
+             ("3+", {"tree": tree})]
+    bad = [p for p, size in parts.items() if size == 0]
+    if not oracle:
+        bad.append(".oracle")
+    for name, items in calls:
+        total = sum(items.values())
+        detail = ", ".join(f"{k} {v / 2**20:.1f} MiB" for k, v in items.items())
+        flag = "ok" if total <= LIMIT else "OVER THE LIMIT"
+        print(f"call {name}: {total / 2**20:6.1f} MiB of {LIMIT / 2**20:.0f} ({detail}) {flag}")
+        if total > LIMIT:
+            bad.append(f"call {name}")
+    if bad:
+        print("missing or too large: " + ", ".join(bad) + " (bench/README.md)", file=sys.stderr)
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,183 @@
+#!/usr/bin/env bash
+# Every GPU figure of bench/RESULTS.md from one stay on a GPU machine, stage by stage.
+#
+#   bash bench/gpu_run.sh [--device cuda|cpu] STAGE [STAGE ...]
+#
+#   card     the card (nvidia-smi) and a Warp kernel on it (bench/device_check.py)
+#   dsph     DualSPHysics 5.0 (its own binaries, $ORACLE_DIR, default .oracle) on the
+#            perftest Spheric2Dam 01M, 04M, 13M: -symplectic -ddt:3 -cellmode:h -sv:none
+#            (bench/dsph_perftest.py); needs no Warp
+#   bench    sphsolver on the same XMLs (gencase) with the CPU-vs-CUDA check, per-phase and
+#            per-kernel times, memory per particle (bench/solver_bench.py)
+#   measure  measuretool: 11 x 201 points over 100 parts of 3 M particles
+#   paper8   the paper's case (cases/sphere_rough_bed) at dp 8 mm for 5 s, then the tools
+#            and the report; resumes the run in $GPU_RUN_WORK/paper8 left by an earlier call
+#   paper4   the same at dp 4 mm (Table 1's coarsest), resumable over later calls
+#            (PAPER4_TMAX: the simulated time to reach in this call, default 5 s)
+#   paper2   dp 2 mm: gencase and 0.05 s of sphsolver, the wall time of 5 s estimated
+#   ranks    two MPI ranks on one GPU against one (needs .whl/mpi, bench/README.md)
+#   all      card dsph bench measure paper8 paper4 paper2
+#
+# --device cpu runs the same commands on the CPU with tiny sizes and times, writing the same
+# files (tests/bench/test_gpu_run.py runs every stage so in CI).  Each stage runs under
+# its own time limit (<STAGE>_LIMIT seconds) and writes as it goes, so a machine lost
+# mid-run still leaves what the finished stages wrote.  Results: $OUT (the device's output
+# folder) or $GPU_RUN_OUT (default ./gpu_out): gpu_run.log (everything printed),
+# summary.txt (one line per stage: exit code, seconds), results.tar.gz (the stages' files,
+# rebuilt after each stage).  Scratch and resumable runs: $GPU_RUN_WORK (default
+# /tmp/gpu_run).  Exit code: the number of failed stages (0: all ran).
+set -uo pipefail
+DEVICE=cuda
+if [ "${1:-}" = "--device" ]; then DEVICE=$2; shift 2; fi
+IN_STAGE=""    # internal: run one stage in this process (the loop below starts one per stage)
+if [ "${1:-}" = "--in-stage" ]; then IN_STAGE=$2; shift 2; set -- "$IN_STAGE"; fi
+case "$DEVICE" in cuda|cpu) ;; *) echo "gpu_run: --device cuda or cpu, not '$DEVICE'" >&2; exit 2 ;; esac
+[ $# -gt 0 ] || { sed -n '2,27p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
+STAGES=()
+for s in "$@"; do
+    case "$s" in
+        all) STAGES+=(card dsph bench measure paper8 paper4 paper2) ;;
+        card|dsph|bench|measure|paper8|paper4|paper2|ranks) STAGES+=("$s") ;;
+        *) echo "gpu_run: unknown stage '$s' (card dsph bench measure paper8 paper4 paper2 ranks all)" >&2
+           exit 2 ;;
+    esac
+done
+cd "$(dirname "$0")/.."
+OUTDIR=${OUT:-${GPU_RUN_OUT:-$PWD/gpu_out}}
+WORK=${GPU_RUN_WORK:-/tmp/gpu_run}
+ORACLE_DIR=${ORACLE_DIR:-$PWD/.oracle}
+RESULTS="$WORK/results"
+mkdir -p "$OUTDIR" "$RESULTS"
+LOG="$OUTDIR/gpu_run.log"
+# the Warp parts of this call wait for the next one (the machine keeps /tmp while warm)
+mkdir -p "${WARP_PARTS:=/tmp/warp_parts}"; export WARP_PARTS
+cp -n .whl/site_0* .whl/part_0* "$WARP_PARTS/" 2>/dev/null
+
+# sizes and times: the GPU figures, or the smallest run of the same commands on the CPU
+if [ "$DEVICE" = cuda ]; then
+    DSPH_ARGS=(--sizes 01M,04M,13M --mode gpu --tmax 0.1)
+    BENCH_ARGS=(--sizes 1M,4M,13M --device cuda --steps 200 --warmup 20 --kernels
+                --kernel-steps 10 --check)
+    MEASURE_ARGS=(--n-particles 3000000 --parts 100 --device cuda)
+    PAPER8_ARGS=(--dp 0.008 --tmax 5 --tout 0.05 --device cuda)
+    PAPER4_ARGS=(--dp 0.004 --tmax "${PAPER4_TMAX:-5}" --tout 0.05 --device cuda)
+    PAPER2=(0.002 0.05 0.025 cuda)
+    RANKS_ARGS=(--numpy --sizes 1M,4M --ranks 1,2 --device cuda:0 --steps 100 --warmup 10)
+    : "${CARD_LIMIT:=60}" "${DSPH_LIMIT:=420}" "${BENCH_LIMIT:=420}" "${MEASURE_LIMIT:=180}"
+    : "${PAPER8_LIMIT:=540}" "${PAPER4_LIMIT:=540}" "${PAPER2_LIMIT:=300}" "${RANKS_LIMIT:=300}"
+else
+    DSPH_ARGS=(--sizes 100K --mode cpu --tmax 0.001 --dp 0.03)
+    BENCH_ARGS=(--sizes 100K --device cpu --steps 1 --warmup 1 --kernels --kernel-steps 1
+                --check --check-size 1K --check-steps 2)
+    MEASURE_ARGS=(--n-particles 20000 --parts 2 --profiles 2 --points 11 --device cpu)
+    PAPER8_ARGS=(--dp 0.02 --tmax 0.01 --tout 0.005 --device cpu)
+    PAPER4_ARGS=(--dp 0.02 --tmax "${PAPER4_TMAX:-0.02}" --tout 0.005 --device cpu)
+    PAPER2=(0.02 0.002 0.001 cpu)
+    RANKS_ARGS=(--numpy --sizes 2K --ranks 1,2 --device cpu --steps 2 --warmup 1)
+    : "${CARD_LIMIT:=120}" "${DSPH_LIMIT:=120}" "${BENCH_LIMIT:=400}" "${MEASURE_LIMIT:=300}"
+    : "${PAPER8_LIMIT:=400}" "${PAPER4_LIMIT:=400}" "${PAPER2_LIMIT:=300}" "${RANKS_LIMIT:=300}"
+fi
+
+python_env() {   # Warp and the programs, once per call
+    [ -n "${GPU_ENV_DONE:-}" ] && return 0
+    # shellcheck source=bench/gpu_env.sh
+    source bench/gpu_env.sh || return 1
+    GPU_ENV_DONE=1
+}
+
+stage_card() {
+    if [ "$DEVICE" = cuda ]; then
+        nvidia-smi --query-gpu=name,memory.total,driver_version,clocks.max.sm --format=csv
+    else
+        grep -m1 "model name" /proc/cpuinfo; nproc
+    fi
+    python_env && "$PYTHON" bench/device_check.py --device "$DEVICE"
+}
+
+stage_dsph() {
+    [ -d "$ORACLE_DIR" ] || { echo "gpu_run: no DualSPHysics binaries in $ORACLE_DIR (bench/README.md)"; return 2; }
+    "${PYTHON:-python3}" bench/dsph_perftest.py --oracle "$ORACLE_DIR" "${DSPH_ARGS[@]}" \
+        --work "$WORK/dsph" --bin "$WORK/dsph/bin" --results "$RESULTS/dsph" --limit "$DSPH_LIMIT"
+}
+
+stage_bench() {
+    python_env && mkdir -p "$RESULTS/bench" &&
+    "$PYTHON" bench/solver_bench.py "${BENCH_ARGS[@]}" | tee "$RESULTS/bench/solver_bench.txt"
+}
+
+stage_measure() {
+    python_env && mkdir -p "$RESULTS/measure" &&
+    "$PYTHON" bench/measuretool_bench.py --dir "$WORK/mtbench" --generate "${MEASURE_ARGS[@]}" |
+        tee "$RESULTS/measure/measuretool_bench.txt"
+    local rc=$?
+    rm -rf "$WORK/mtbench"
+    return $rc
+}
+
+paper_run() {    # paper_run NAME run.sh-options...: the pipeline, resumed when a run exists
+    local name=$1; shift
+    local dir="$WORK/$name" resume=() rc
+    python_env || return 1
+    ls "$dir"/data/Part_*.h5 >/dev/null 2>&1 && resume=(--resume)
+    mkdir -p "$RESULTS/$name"
+    # run.sh's own process group gets the stage's SIGTERM: sphsolver writes a final part
+    # and the next call resumes from it
+    bash cases/sphere_rough_bed/run.sh "$@" --out "$dir" "${resume[@]}" 2>&1 | tail -n 60
+    rc=${PIPESTATUS[0]}
+    for f in Run.out Run.json report.md report_values.csv steps_wall.csv; do
+        [ -f "$dir/$f" ] && cp "$dir/$f" "$RESULTS/$name/"
+    done
+    ls "$dir/data" > "$RESULTS/$name/parts.txt" 2>/dev/null
+    return "$rc"
+}
+
+stage_paper8() { paper_run paper8 "${PAPER8_ARGS[@]}"; }
+stage_paper4() { paper_run paper4 "${PAPER4_ARGS[@]}"; }
+
+stage_paper2() {
+    local dir="$WORK/paper2"
+    python_env || return 1
+    rm -rf "$dir" && mkdir -p "$RESULTS/paper2" &&
+    gencase cases/sphere_rough_bed/case.xml "$dir" --name SphereRoughBed --dp "${PAPER2[0]}" --quiet &&
+    sphsolver "$dir" --name SphereRoughBed --device "${PAPER2[3]}" --tmax "${PAPER2[1]}" \
+        --tout "${PAPER2[2]}" --quiet &&
+    cp "$dir/Run.out" "$dir/Run.json" "$RESULTS/paper2/" &&
+    "$PYTHON" - "$dir/Run.json" <<'EOF' | tee "$RESULTS/paper2/estimate.txt"
+import json, sys
+run = json.load(open(sys.argv[1]))
+steps, wall, t = run["steps"], run["step_loop_wall_s"], run["time_simulated"]
+print(f"{run['particles']} particles: {steps} steps to t = {t:.4f} s in {wall:.1f} s of the "
+      f"step loop ({run['ns_per_particle_step']:.1f} ns/particle-step); 5 s at this rate: "
+      f"{5.0 / t * steps:.0f} steps, {5.0 / t * wall / 3600:.2f} h")
+EOF
+    local rc=$?
+    rm -rf "$dir/data"
+    return $rc
+}
+
+stage_ranks() {
+    python_env && mkdir -p "$RESULTS/ranks" &&
+    "$PYTHON" bench/solver_bench.py "${RANKS_ARGS[@]}" | tee "$RESULTS/ranks/ranks.txt"
+}
+
+if [ -n "$IN_STAGE" ]; then
+    "stage_$IN_STAGE"
+    exit $?
+fi
+
+FAILED=0
+for stage in "${STAGES[@]}"; do
+    limit_var="${stage^^}_LIMIT"
+    echo "== $stage ($DEVICE, limit ${!limit_var} s) $(date -u +%FT%TZ)" | tee -a "$LOG"
+    t0=$(date +%s)
+    # the stage in a process of its own under timeout: SIGTERM at the limit reaches every
+    # program it started (sphsolver then writes a final part)
+    timeout -s TERM -k 30 "${!limit_var}" bash "$0" --device "$DEVICE" --in-stage "$stage" 2>&1 |
+        tee -a "$LOG"
+    rc=${PIPESTATUS[0]}
+    [ "$rc" -eq 0 ] || FAILED=$((FAILED + 1))
+    echo "$stage rc=$rc $DEVICE $(( $(date +%s) - t0 )) s" | tee -a "$OUTDIR/summary.txt" "$LOG"
+    tar -czf "$OUTDIR/results.tar.gz.tmp" -C "$WORK" results &&
+        mv "$OUTDIR/results.tar.gz.tmp" "$OUTDIR/results.tar.gz"
+done
+exit "$FAILED"
