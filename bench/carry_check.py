@@ -2,11 +2,13 @@
 
 A GPU machine with no package registry gets only what a call carries: the working tree
 (tracked and untracked-not-ignored files) plus the ignored paths named in the call.  Warp
-(~100 MB packed) takes two calls, so the plan of bench/README.md is
+takes two calls (``bench/pack_warp.sh --xz``: .whl/site_00, site_01) or three (the wheel
+split: .whl/part_00..02); DualSPHysics's binaries (.oracle) ride with the first part, and
+each call is one of bench/README.md's table:
 
-    call 1: the tree + .oracle (DualSPHysics's binaries) + .whl/site_00   -> gpu_run.sh dsph
-    call 2: the tree + .whl/site_01 (+ .whl/mpi for the ranks stage)      -> card bench measure
-    call 3 and later: the tree alone (Warp stays installed while the machine is warm)
+    call 1: the tree + .oracle + the first part          -> gpu_run.sh dsph
+    call 2 (and 3): the tree + the next part              -> dsph (13M) / card bench measure
+    later calls: the tree alone (Warp stays installed while the machine is warm)
 
 This prints each call's size and exits 1 when one is over the limit or a part is missing.
 
@@ -47,11 +49,17 @@ def main() -> int:
     tree = tree_bytes()
     oracle, _ = path_bytes(".oracle")
     mpi, _ = path_bytes(".whl/mpi")
-    parts = {p: path_bytes(p)[0] for p in (".whl/site_00", ".whl/site_01")}
-    calls = [("1", {"tree": tree, ".oracle": oracle, ".whl/site_00": parts[".whl/site_00"]}),
-             ("2", {"tree": tree, ".whl/site_01": parts[".whl/site_01"], ".whl/mpi": mpi}),
-             ("3+", {"tree": tree})]
-    bad = [p for p, size in parts.items() if size == 0]
+    parts = path_bytes(".whl/part_0*")[1] or path_bytes(".whl/site_0*")[1]
+    calls = []
+    for k, part in enumerate(parts):
+        items = {"tree": tree, part: path_bytes(part)[0]}
+        if k == 0:
+            items[".oracle"] = oracle
+        if k == len(parts) - 1 and mpi:
+            items[".whl/mpi"] = mpi
+        calls.append((str(k + 1), items))
+    calls.append(("later", {"tree": tree}))
+    bad = [] if len(parts) in (2, 3) else ["the Warp parts (bash bench/pack_warp.sh)"]
     if not oracle:
         bad.append(".oracle")
     for name, items in calls:

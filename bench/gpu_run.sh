@@ -6,7 +6,7 @@
 #   card     the card (nvidia-smi) and a Warp kernel on it (bench/device_check.py)
 #   dsph     DualSPHysics 5.0 (its own binaries, $ORACLE_DIR, default .oracle) on the
 #            perftest Spheric2Dam 01M, 04M, 13M: -symplectic -ddt:3 -cellmode:h -sv:none
-#            (bench/dsph_perftest.py); needs no Warp
+#            (bench/dsph_perftest.py; DSPH_SIZES to choose); needs no Warp
 #   bench    sphsolver on the same XMLs (gencase) with the CPU-vs-CUDA check, per-phase and
 #            per-kernel times, memory per particle (bench/solver_bench.py)
 #   measure  measuretool: 11 x 201 points over 100 parts of 3 M particles
@@ -55,7 +55,7 @@ cp -n .whl/site_0* .whl/part_0* "$WARP_PARTS/" 2>/dev/null
 
 # sizes and times: the GPU figures, or the smallest run of the same commands on the CPU
 if [ "$DEVICE" = cuda ]; then
-    DSPH_ARGS=(--sizes 01M,04M,13M --mode gpu --tmax 0.1)
+    DSPH_ARGS=(--sizes "${DSPH_SIZES:-01M,04M,13M}" --mode gpu --tmax 0.1)
     BENCH_ARGS=(--sizes 1M,4M,13M --device cuda --steps 200 --warmup 20 --kernels
                 --kernel-steps 10 --check)
     MEASURE_ARGS=(--n-particles 3000000 --parts 100 --device cuda)
