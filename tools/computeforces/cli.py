@@ -150,6 +150,45 @@ def main_args(args):
         raise InputError("no run folder given", valid="computeforces OUTDIR --mk N")
     mk_ranges = parse_mk(args.mk)
     centre_fixed = parse_vec(args.centre, "--centre") if args.centre else None
+    area = reference_area(args)
+    visco = viscosity(args, outdir)
+    kernel = args.kernel or int(visco["params"].get("Kernel", 2))
+    parts = list_parts(outdir, args.first, args.last, args.every)
+    device = pick_device(args.device)
+
+    progress = Progress(len(parts), "computeforces", quiet=args.quiet or args.json,
+                        unit=" parts")
+    rows, times, idxs = [], [], []
+    rho_ref = None
+    for i, path in enumerate(parts):
+        row, t_part, rho_ref = part_forces(args, path, mk_ranges, centre_fixed, area, visco,
+                                          kernel, device)
+        rows.append(row)
+        times.append(t_part)
+        idxs.append(part_index(path))
+        progress.update(i + 1)
+    progress.close()
+
+    t, sel = means_window(args, times)
+    means = {k: float(np.mean([rows[i][k] for i in np.flatnonzero(sel)])) for k in COLUMNS}
+    files = write_outputs(args, outdir, idxs, times, rows, t, sel, means)
+    summary = {"program": "computeforces", "method": args.method, "mk": args.mk,
+               "device": str(device), "kernel": kernel,
+               "viscosity": {"treatment": visco["treatment"], "visco": visco["visco"],
+                             "visco_bound_factor": visco["vbf"], "source": visco["source"],
+                             "case": visco["case"]},
+               "reference": {"u": args.u_ref, "area": area, "rho": rho_ref,
+                             "sphere_diameter": args.sphere_diameter},
+               "parts_in_means": int(sel.sum()), "means": means,
+               "parts": [dict(r, part=k, time=tt) for k, tt, r in zip(idxs, times, rows)],
+               "files": files}
+    emit(args, summary, summary_text(args, len(parts), sel, means, rows, files))
+    return 0
+
+
+def reference_area(args):
+    """The reference area [m²] for Cd/Cl (--area, else π D²/4 of --sphere-diameter, else
+    None), with the checks of the options that go with it and with --method pressure."""
     if args.method == "pressure" and not args.sphere_diameter:
         raise InputError("--method pressure needs the body's surface",
                          valid="--sphere-diameter D (the sphere centred at the body's centroid "
@@ -164,7 +203,12 @@ def main_args(args):
         raise InputError("--u-ref needs a reference area", valid="--area A or --sphere-diameter D")
     if area is not None and not area > 0:
         raise InputError("--area must be > 0", valid="an area in m²")
+    return area
 
+
+def viscosity(args, outdir) -> dict:
+    """The viscosity of the force sum: the case's (treatment, visco, vbf = ViscoBoundFactor)
+    unless --viscoart/--viscolam; with its source, the case path and the case's parameters."""
     params, case_path = case_parameters(os.fspath(outdir))
     treatment = int(params.get("ViscoTreatment", 1))
     visco = float(params.get("Visco", 0.01))
@@ -176,74 +220,71 @@ def main_args(args):
             treatment, visco = tr, v
             vbf = f if f is not None else vbf
             visco_source = "command line"
-    kernel = args.kernel or int(params.get("Kernel", 2))
-    parts = list_parts(outdir, args.first, args.last, args.every)
-    device = pick_device(args.device)
+    return {"treatment": treatment, "visco": visco, "vbf": vbf, "source": visco_source,
+            "case": case_path, "params": params}
+
+
+def part_forces(args, path, mk_ranges, centre_fixed, area, visco, kernel, device):
+    """(row of COLUMNS and counters, time [s], reference density [kg/m³]) of one part."""
     from .forces import FluidNeighbours, sphere_quadrature
+    arrays, attrs = read_part(path)
+    ptype, mk = arrays["type"], arrays["mk"]
+    in_mk = mk_mask(mk_ranges, mk)
+    body = in_mk & (ptype <= 2)
+    if not body.any():
+        present = sorted(set(mk[ptype <= 2].tolist()))
+        raise InputError(f"no boundary particle with mk {args.mk}", file=path,
+                         valid="boundary mk present: " + (", ".join(map(str, present))
+                                                          or "none"))
+    fluid = (ptype >= 3) | ((ptype == 2) & ~in_mk)
+    rho = arrays["rho"].astype(np.float64)
+    rho0, B, gamma = float(attrs["rho0"]), float(attrs["B"]), float(attrs["gamma"])
+    press = arrays["press"].astype(np.float64) if "press" in arrays else \
+        B * ((rho / rho0) ** gamma - 1.0)
+    h, dim = float(attrs["h"]), int(attrs.get("dim", 3))
+    if args.method == "pressure" and dim != 3:
+        raise InputError("--method pressure integrates over a sphere: 3-D parts only",
+                         file=path, valid="--method sph for 2-D cases")
+    cs0 = math.sqrt(gamma * B / rho0)
+    rho_ref = args.rho_ref or rho0
+    mass = np.where(ptype[fluid] >= 3, float(attrs["mass_fluid"]), float(attrs["mass_bound"]))
+    nb = FluidNeighbours(arrays["pos"][fluid], arrays["vel"][fluid], rho[fluid],
+                         press[fluid], mass, h, kernel, dim, device)
+    bpos = arrays["pos"][body]
+    centre = centre_fixed if centre_fixed is not None else bpos.mean(axis=0)
+    extra = {}
+    if args.method == "sph":
+        f, cnt = nb.body_forces(bpos, arrays["vel"][body], rho[body], press[body],
+                                float(attrs["mass_bound"]), cs0, visco["visco"] * visco["vbf"],
+                                visco["treatment"])
+        force = f.sum(axis=0)
+        moment = np.cross(bpos - centre, f).sum(axis=0)
+        extra["interacting_particles"] = int((cnt > 0).sum())
+    else:
+        pts, normals, da = sphere_quadrature(centre, args.sphere_diameter,
+                                             args.surface_points)
+        p, mode = nb.pressure_at(pts)
+        df = -(p * da)[:, None] * normals
+        force = df.sum(axis=0)
+        moment = np.cross(pts - centre, df).sum(axis=0)
+        extra["surface_points"] = int(pts.shape[0])
+        extra["points_shepard"] = int((mode == 1).sum())
+        extra["points_without_fluid"] = int((mode == 0).sum())
+    row = dict(zip(("fx", "fy", "fz"), force.tolist()))
+    row.update(zip(("mx", "my", "mz"), moment.tolist()))
+    row.update(zip(("cx", "cy", "cz"), np.asarray(centre, float).tolist()))
+    if args.u_ref:
+        q = 0.5 * rho_ref * args.u_ref ** 2 * area
+        row["cd"], row["cl"] = force[0] / q, force[2] / q
+    else:
+        row["cd"] = row["cl"] = float("nan")
+    row["body_particles"] = int(body.sum())
+    row.update(extra)
+    return row, float(attrs.get("time", 0.0)), rho_ref
 
-    progress = Progress(len(parts), "computeforces", quiet=args.quiet or args.json,
-                        unit=" parts")
-    rows, times, idxs = [], [], []
-    rho_ref = None
-    for i, path in enumerate(parts):
-        arrays, attrs = read_part(path)
-        ptype, mk = arrays["type"], arrays["mk"]
-        in_mk = mk_mask(mk_ranges, mk)
-        body = in_mk & (ptype <= 2)
-        if not body.any():
-            present = sorted(set(mk[ptype <= 2].tolist()))
-            raise InputError(f"no boundary particle with mk {args.mk}", file=path,
-                             valid="boundary mk present: " + (", ".join(map(str, present))
-                                                              or "none"))
-        fluid = (ptype >= 3) | ((ptype == 2) & ~in_mk)
-        rho = arrays["rho"].astype(np.float64)
-        rho0, B, gamma = float(attrs["rho0"]), float(attrs["B"]), float(attrs["gamma"])
-        press = arrays["press"].astype(np.float64) if "press" in arrays else \
-            B * ((rho / rho0) ** gamma - 1.0)
-        h, dim = float(attrs["h"]), int(attrs.get("dim", 3))
-        if args.method == "pressure" and dim != 3:
-            raise InputError("--method pressure integrates over a sphere: 3-D parts only",
-                             file=path, valid="--method sph for 2-D cases")
-        cs0 = math.sqrt(gamma * B / rho0)
-        rho_ref = args.rho_ref or rho0
-        mass = np.where(ptype[fluid] >= 3, float(attrs["mass_fluid"]), float(attrs["mass_bound"]))
-        nb = FluidNeighbours(arrays["pos"][fluid], arrays["vel"][fluid], rho[fluid],
-                             press[fluid], mass, h, kernel, dim, device)
-        bpos = arrays["pos"][body]
-        centre = centre_fixed if centre_fixed is not None else bpos.mean(axis=0)
-        extra = {}
-        if args.method == "sph":
-            f, cnt = nb.body_forces(bpos, arrays["vel"][body], rho[body], press[body],
-                                    float(attrs["mass_bound"]), cs0, visco * vbf, treatment)
-            force = f.sum(axis=0)
-            moment = np.cross(bpos - centre, f).sum(axis=0)
-            extra["interacting_particles"] = int((cnt > 0).sum())
-        else:
-            pts, normals, da = sphere_quadrature(centre, args.sphere_diameter,
-                                                 args.surface_points)
-            p, mode = nb.pressure_at(pts)
-            df = -(p * da)[:, None] * normals
-            force = df.sum(axis=0)
-            moment = np.cross(pts - centre, df).sum(axis=0)
-            extra["surface_points"] = int(pts.shape[0])
-            extra["points_shepard"] = int((mode == 1).sum())
-            extra["points_without_fluid"] = int((mode == 0).sum())
-        row = dict(zip(("fx", "fy", "fz"), force.tolist()))
-        row.update(zip(("mx", "my", "mz"), moment.tolist()))
-        row.update(zip(("cx", "cy", "cz"), np.asarray(centre, float).tolist()))
-        if args.u_ref:
-            q = 0.5 * rho_ref * args.u_ref ** 2 * area
-            row["cd"], row["cl"] = force[0] / q, force[2] / q
-        else:
-            row["cd"] = row["cl"] = float("nan")
-        row["body_particles"] = int(body.sum())
-        row.update(extra)
-        rows.append(row)
-        times.append(float(attrs.get("time", 0.0)))
-        idxs.append(part_index(path))
-        progress.update(i + 1)
-    progress.close()
 
+def means_window(args, times):
+    """(times as an array, mask of the parts within --tstart..--tend)."""
     t = np.asarray(times)
     sel = np.ones(t.size, dtype=bool)
     if args.tstart is not None:
@@ -253,7 +294,11 @@ def main_args(args):
     if not sel.any():
         raise InputError("no part within --tstart/--tend",
                          valid=f"times of the parts run from {t[0]:g} to {t[-1]:g} s")
-    means = {k: float(np.mean([rows[i][k] for i in np.flatnonzero(sel)])) for k in COLUMNS}
+    return t, sel
+
+
+def write_outputs(args, outdir, idxs, times, rows, t, sel, means) -> list:
+    """PREFIX.csv, PREFIX_means.csv (--savecsv) and PREFIX.png (--plot); the paths written."""
     files = []
     prefix = None
     if args.savecsv:
@@ -276,16 +321,11 @@ def main_args(args):
     if args.plot:
         plot(prefix + ".png", times, rows, bool(args.u_ref))
         files.append(prefix + ".png")
-    summary = {"program": "computeforces", "method": args.method, "mk": args.mk,
-               "device": str(device), "kernel": kernel,
-               "viscosity": {"treatment": treatment, "visco": visco, "visco_bound_factor": vbf,
-                             "source": visco_source, "case": case_path},
-               "reference": {"u": args.u_ref, "area": area, "rho": rho_ref,
-                             "sphere_diameter": args.sphere_diameter},
-               "parts_in_means": int(sel.sum()), "means": means,
-               "parts": [dict(r, part=k, time=tt) for k, tt, r in zip(idxs, times, rows)],
-               "files": files}
-    txt = (f"computeforces ({args.method}, mk {args.mk}): {len(parts)} parts, mean over "
+    return files
+
+
+def summary_text(args, nparts, sel, means, rows, files) -> str:
+    txt = (f"computeforces ({args.method}, mk {args.mk}): {nparts} parts, mean over "
            f"{int(sel.sum())}: F = ({means['fx']:.6g}, {means['fy']:.6g}, {means['fz']:.6g}) N, "
            f"M = ({means['mx']:.4g}, {means['my']:.4g}, {means['mz']:.4g}) N m")
     if args.u_ref:
@@ -298,9 +338,7 @@ def main_args(args):
                     f"no fluid within 2h (p = 0 taken there) and {shep} used Shepard's average "
                     "(singular linear fit)")
     txt += "".join(f"\n  wrote {f}" for f in files)
-    emit(args, summary, txt)
-    return 0
-
+    return txt
 
 
 def main(argv=None) -> int:

@@ -184,18 +184,7 @@ def main_args(args):
     select = parse_selection(args.only_type, args.only_mk, default="fluid", signed_base="fluid")
     var_names = parse_vars(args.vars)
     limits = parse_box(args.limits, "--limits", strict=True)
-    levels = None
-    if args.level is not None:
-        try:
-            levels = [float(x) for x in args.level.split(",") if x.strip()]
-        except ValueError:
-            levels = []
-        if not levels:
-            raise InputError(f"--level '{args.level}' is not a number list", valid="e.g. 0.5")
-    if args.grid_spacing is not None and not args.grid_spacing > 0:
-        raise InputError("--grid-spacing must be > 0", valid="a spacing in metres")
-    if not args.grid_dp > 0:
-        raise InputError("--grid-dp must be > 0", valid="e.g. 0.5")
+    levels = parse_levels(args)
     parts = list_parts(outdir, args.first, args.last, args.every)
     prefix = args.saveiso or os.path.join(os.fspath(outdir), "iso", "Surface")
     stem, ext = os.path.splitext(prefix)
@@ -204,7 +193,6 @@ def main_args(args):
     os.makedirs(os.path.dirname(os.path.abspath(prefix)), exist_ok=True)
     kernel = args.kernel or case_kernel(os.fspath(outdir))
     device = pick_device(args.device)
-    from sphsolver.interpolate import PointInterpolator
 
     var_cols, col = {}, 0
     for name in var_names:
@@ -212,64 +200,20 @@ def main_args(args):
         col += VARS[name]
     progress = Progress(len(parts), "isosurface", quiet=args.quiet or args.json, unit=" parts")
     series, per_part, files = [], [], []
-    import vtk
     for i, path in enumerate(parts):
         arrays, attrs = read_part(path)
-        dim = int(attrs.get("dim", 3))
         m = select(arrays["type"], arrays["mk"])
-        pos = arrays["pos"][m]
-        rho = arrays["rho"][m].astype(np.float64)
-        ptype = arrays["type"][m]
-        mass = np.where(ptype >= 3, float(attrs["mass_fluid"]), float(attrs["mass_bound"]))
-        dp, h = float(attrs["dp"]), float(attrs["h"])
-        spacing = args.grid_spacing or args.grid_dp * dp
         t = float(attrs.get("time", 0.0))
         bulk = 1.0 if args.field == "kernelsum" else float(attrs["rho0"])
         lv = levels or [0.5 * bulk]
-        if pos.shape[0] == 0:
-            poly = vtk.vtkPolyData()
-            fmax = 0.0
-        else:
-            values = []
-            for name in var_names:
-                if name == "vel":
-                    values.append(arrays["vel"][m].astype(np.float32))
-                elif name == "rho":
-                    values.append(rho[:, None].astype(np.float32))
-                else:
-                    p = arrays["press"][m] if "press" in arrays else \
-                        float(attrs["B"]) * ((rho / float(attrs["rho0"])) ** float(attrs["gamma"]) - 1)
-                    values.append(np.asarray(p, np.float32)[:, None])
-            vals = np.concatenate(values, axis=1) if values else None
-            interp = PointInterpolator(pos, rho, mass, vals, h=h, kernel=kernel, dim=dim,
-                                       device=device)
-            margin = 2.0 * h + spacing
-            lo = pos.min(axis=0) - margin
-            hi = pos.max(axis=0) + margin
-            if limits is not None:
-                lo, hi = np.maximum(lo, limits[0]), np.minimum(hi, limits[1])
-                if np.any(hi <= lo):
-                    raise InputError("--limits do not overlap the particles", file=path,
-                                     valid=f"particles span {pos.min(axis=0)} .. {pos.max(axis=0)}")
-            dims = np.floor((hi - lo) / spacing).astype(np.int64) + 1
-            if dim == 2:       # one node row along y, at the particles' y
-                lo[1] = float(pos[:, 1].mean())
-                dims[1] = 1
-            if int(np.prod(dims)) > 300_000_000:
-                raise RunFailure(f"grid of {dims.tolist()} nodes is too large; raise --grid-dp "
-                                 "or restrict --limits")
-            poly, fmax = surface(interp, args.field, lo, spacing, dims, lv, var_names, var_cols)
+        poly, fmax = part_surface(args, path, arrays, attrs, m, lv, limits, var_names, var_cols,
+                                  kernel, device)
         area, volume = measures(poly)
         f = f"{prefix}_{part_index(path):04d}.vtp"
-        w = vtk.vtkXMLPolyDataWriter()
-        w.SetFileName(f)
-        w.SetInputData(poly)
-        w.SetDataModeToBinary()
-        if not w.Write():
-            raise RunFailure(f"VTK could not write {f}")
+        write_vtp(f, poly)
         series.append((t, f))
         files.append(f)
-        per_part.append({"part": part_index(path), "time": t, "particles": int(pos.shape[0]),
+        per_part.append({"part": part_index(path), "time": t, "particles": int(m.sum()),
                          "levels": lv, "field_max": fmax,
                          "vertices": int(poly.GetNumberOfPoints()),
                          "triangles": int(poly.GetNumberOfPolys()),
@@ -292,6 +236,79 @@ def main_args(args):
     emit(args, summary, f"isosurface: {len(parts)} parts on {device}; last: {shape} "
                                  f"-> {pvd}")
     return 0
+
+
+def parse_levels(args):
+    """The levels of --level (None: half the bulk value of the field in each part), with the
+    checks of the grid options."""
+    levels = None
+    if args.level is not None:
+        try:
+            levels = [float(x) for x in args.level.split(",") if x.strip()]
+        except ValueError:
+            levels = []
+        if not levels:
+            raise InputError(f"--level '{args.level}' is not a number list", valid="e.g. 0.5")
+    if args.grid_spacing is not None and not args.grid_spacing > 0:
+        raise InputError("--grid-spacing must be > 0", valid="a spacing in metres")
+    if not args.grid_dp > 0:
+        raise InputError("--grid-dp must be > 0", valid="e.g. 0.5")
+    return levels
+
+
+def part_surface(args, path, arrays, attrs, m, levels, limits, var_names, var_cols, kernel,
+                 device):
+    """(vtkPolyData of the surfaces at ``levels``, the field's maximum) of one part's
+    particles ``m``, on a grid over them (+ 2h and one spacing, cut to --limits)."""
+    import vtk
+    from sphsolver.interpolate import PointInterpolator
+    dim = int(attrs.get("dim", 3))
+    pos = arrays["pos"][m]
+    rho = arrays["rho"][m].astype(np.float64)
+    ptype = arrays["type"][m]
+    mass = np.where(ptype >= 3, float(attrs["mass_fluid"]), float(attrs["mass_bound"]))
+    dp, h = float(attrs["dp"]), float(attrs["h"])
+    spacing = args.grid_spacing or args.grid_dp * dp
+    if pos.shape[0] == 0:
+        return vtk.vtkPolyData(), 0.0
+    values = []
+    for name in var_names:
+        if name == "vel":
+            values.append(arrays["vel"][m].astype(np.float32))
+        elif name == "rho":
+            values.append(rho[:, None].astype(np.float32))
+        else:
+            p = arrays["press"][m] if "press" in arrays else \
+                float(attrs["B"]) * ((rho / float(attrs["rho0"])) ** float(attrs["gamma"]) - 1)
+            values.append(np.asarray(p, np.float32)[:, None])
+    vals = np.concatenate(values, axis=1) if values else None
+    interp = PointInterpolator(pos, rho, mass, vals, h=h, kernel=kernel, dim=dim, device=device)
+    margin = 2.0 * h + spacing
+    lo = pos.min(axis=0) - margin
+    hi = pos.max(axis=0) + margin
+    if limits is not None:
+        lo, hi = np.maximum(lo, limits[0]), np.minimum(hi, limits[1])
+        if np.any(hi <= lo):
+            raise InputError("--limits do not overlap the particles", file=path,
+                             valid=f"particles span {pos.min(axis=0)} .. {pos.max(axis=0)}")
+    dims = np.floor((hi - lo) / spacing).astype(np.int64) + 1
+    if dim == 2:       # one node row along y, at the particles' y
+        lo[1] = float(pos[:, 1].mean())
+        dims[1] = 1
+    if int(np.prod(dims)) > 300_000_000:
+        raise RunFailure(f"grid of {dims.tolist()} nodes is too large; raise --grid-dp "
+                         "or restrict --limits")
+    return surface(interp, args.field, lo, spacing, dims, levels, var_names, var_cols)
+
+
+def write_vtp(path, poly):
+    import vtk
+    w = vtk.vtkXMLPolyDataWriter()
+    w.SetFileName(path)
+    w.SetInputData(poly)
+    w.SetDataModeToBinary()
+    if not w.Write():
+        raise RunFailure(f"VTK could not write {path}")
 
 
 

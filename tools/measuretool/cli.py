@@ -170,12 +170,7 @@ def _strip_ext(prefix, ext):
 
 
 def run(args):
-    from .compare import check_measured, compare, read_measured, write_compare_csv
-    from .measure import KERNEL_NAMES, Measurer, Settings, measure_parts, part_times
-    from .points import points_from_def, read_points
-    from .results import (vtk_payload, write_long_csv, write_mean_csv, write_vtk,
-                          write_wide_csv)
-    from .variables import parse_only_type, parse_vars
+    from .measure import Measurer, measure_parts
 
     t0 = time.perf_counter()
     outdir = args.outdir or args.dirin
@@ -184,18 +179,58 @@ def run(args):
     if not os.path.isdir(outdir):
         raise InputError("run folder not found", file=outdir,
                          valid="the OUTDIR given to sphsolver (or OUTDIR/data)")
-    if args.points and args.points_def:
-        raise InputError("--points and --points-def both given", valid="give one of them")
-    if args.points:
-        points = read_points(args.points)
-    elif args.points_def:
-        points = points_from_def(args.points_def)
-    else:
-        raise InputError("no points given", file="--points",
-                         valid="--points POINTS.csv (x,y,z[,label]) or a DualSPHysics points file")
+    points = _points(args)
+    from .variables import parse_only_type, parse_vars
     variables = parse_vars(args.vars)
     selection = parse_only_type(args.only_type, args.only_mk)
     sep = _csvsep(args.csvsep)
+    settings = _settings(args)
+    columns = [c for v in variables for c in v.columns] + (["height"] if args.height else [])
+    measured = _measured(args, points, columns)
+    plot_cols = _plot_columns(args, points, columns, measured)
+    selected = _selected_parts(args, outdir)
+
+    csv_prefix = _strip_ext(args.savecsv, ".csv")
+    vtk_prefix = _strip_ext(args.savevtk, ".vtk")
+    if csv_prefix is None and vtk_prefix is None:
+        csv_prefix = os.path.join(outdir, "measure")
+
+    measurer = Measurer(points, variables, selection, settings, outdir)
+    progress = Progress(len(selected), "measuretool", quiet=args.quiet or args.json,
+                        unit=" parts")
+    res = measure_parts(measurer, selected, progress)
+    progress.close()
+    t_measure = time.perf_counter() - t0
+    need_stats = args.average or measured is not None or args.plot
+    stats = res.stats() if need_stats else None
+    files, comparisons = _write_results(args, res, stats, points, measured, plot_cols,
+                                        csv_prefix, vtk_prefix, sep)
+    summary = _summary(args, outdir, res, points, selection, settings, measurer, files,
+                       comparisons)
+    summary["wall_s"] = round(time.perf_counter() - t0, 3)
+    summary["measure_s"] = round(t_measure, 3)
+    if comparisons:
+        summary["compare"] = [{k: v for k, v in c.items() if k != "pairs"} for c in comparisons]
+    emit(args, summary, _summary_text(summary, res, measurer, selection, settings, files,
+                                      comparisons))
+    return 0
+
+
+def _points(args):
+    """The measurement points of --points (CSV or DualSPHysics points file) or --points-def."""
+    from .points import points_from_def, read_points
+    if args.points and args.points_def:
+        raise InputError("--points and --points-def both given", valid="give one of them")
+    if args.points:
+        return read_points(args.points)
+    if args.points_def:
+        return points_from_def(args.points_def)
+    raise InputError("no points given", file="--points",
+                     valid="--points POINTS.csv (x,y,z[,label]) or a DualSPHysics points file")
+
+
+def _settings(args):
+    from .measure import Settings
     settings = Settings(kclimit=args.kclimit, missing=_missing_value(args.missing),
                         height=args.height, height_limit=args.height_limit,
                         height_dz=args.height_dz, kernel=_kernel_value(args.kernel),
@@ -203,33 +238,47 @@ def run(args):
     if args.height_dz is not None and not args.height_dz > 0:
         raise InputError(f"--height-dz {args.height_dz} is not positive", file="--height-dz",
                          valid="a spacing in m, e.g. 0.001")
-    columns = [c for v in variables for c in v.columns] + (["height"] if args.height else [])
-    measured = None
-    if args.compare:
-        cvar = args.compare_var or ("vel.x" if "vel.x" in columns else columns[0])
-        if cvar not in columns:
-            raise InputError(f"--compare-var {cvar} is not measured", file="--compare-var",
-                             valid="measured columns: " + ", ".join(columns))
-        measured = read_measured(args.compare, cvar)
-        check_measured(measured, points, columns)
-    plot_cols = None
-    if args.plot:
-        from .plots import require_matplotlib
-        require_matplotlib()
-        if not points.profiles():
-            raise InputError("--plot draws profiles but no point has a label",
-                             file=points.source, valid="a label column in the points CSV")
-        if args.plot_vars:
-            plot_cols = [c.strip() for c in args.plot_vars.split(",") if c.strip()]
-            for c in plot_cols:
-                if c not in columns:
-                    raise InputError(f"--plot-vars: '{c}' is not measured", file="--plot-vars",
-                                     valid="measured columns: " + ", ".join(columns))
-        elif measured is not None:
-            plot_cols = sorted({r[3] for r in measured.rows}, key=columns.index)
-        else:
-            plot_cols = ["vel.x"] if "vel.x" in columns else [columns[0]]
+    return settings
 
+
+def _measured(args, points, columns):
+    """The measured data of --compare (of --compare-var, default vel.x), or None."""
+    if not args.compare:
+        return None
+    from .compare import check_measured, read_measured
+    cvar = args.compare_var or ("vel.x" if "vel.x" in columns else columns[0])
+    if cvar not in columns:
+        raise InputError(f"--compare-var {cvar} is not measured", file="--compare-var",
+                         valid="measured columns: " + ", ".join(columns))
+    measured = read_measured(args.compare, cvar)
+    check_measured(measured, points, columns)
+    return measured
+
+
+def _plot_columns(args, points, columns, measured):
+    """The columns --plot draws (--plot-vars, else the compared ones, else vel.x), or None."""
+    if not args.plot:
+        return None
+    from .plots import require_matplotlib
+    require_matplotlib()
+    if not points.profiles():
+        raise InputError("--plot draws profiles but no point has a label",
+                         file=points.source, valid="a label column in the points CSV")
+    if args.plot_vars:
+        plot_cols = [c.strip() for c in args.plot_vars.split(",") if c.strip()]
+        for c in plot_cols:
+            if c not in columns:
+                raise InputError(f"--plot-vars: '{c}' is not measured", file="--plot-vars",
+                                 valid="measured columns: " + ", ".join(columns))
+        return plot_cols
+    if measured is not None:
+        return sorted({r[3] for r in measured.rows}, key=columns.index)
+    return ["vel.x"] if "vel.x" in columns else [columns[0]]
+
+
+def _selected_parts(args, outdir):
+    """(path, index, time) of the parts in the part range and --tstart..--tend."""
+    from .measure import part_times
     paths = list_parts(outdir, args.first, args.last, args.every)
     selected = part_times(paths)
     if args.tstart is not None:
@@ -240,22 +289,15 @@ def run(args):
         raise InputError(f"no part between --tstart {args.tstart} and --tend {args.tend}",
                          file=outdir, valid=f"parts span {part_times(paths)[0][2]:g} to "
                                             f"{part_times(paths)[-1][2]:g} s")
+    return selected
 
-    csv_prefix = _strip_ext(args.savecsv, ".csv")
-    vtk_prefix = _strip_ext(args.savevtk, ".vtk")
-    if csv_prefix is None and vtk_prefix is None:
-        csv_prefix = os.path.join(outdir, "measure")
+
+def _write_results(args, res, stats, points, measured, plot_cols, csv_prefix, vtk_prefix, sep):
+    """CSV, VTK, comparison and plot files; returns (paths written, comparisons)."""
+    from .compare import compare, write_compare_csv
+    from .results import (vtk_payload, write_long_csv, write_mean_csv, write_vtk,
+                          write_wide_csv)
     base = csv_prefix or vtk_prefix
-
-    measurer = Measurer(points, variables, selection, settings, outdir)
-    progress = Progress(len(selected), "measuretool", quiet=args.quiet or args.json,
-                        unit=" parts")
-    res = measure_parts(measurer, selected, progress)
-    progress.close()
-    t_measure = time.perf_counter() - t0
-    need_stats = args.average or measured is not None or args.plot
-    stats = res.stats() if need_stats else None
-
     files = []
     if csv_prefix:
         files.append(write_long_csv(csv_prefix + ".csv", res, stats if args.average else None))
@@ -280,10 +322,14 @@ def run(args):
     if args.plot:
         from .plots import plot_profiles
         files += plot_profiles(base, res, stats, plot_cols, comparisons)
+    return files, comparisons
 
+
+def _summary(args, outdir, res, points, selection, settings, measurer, files, comparisons):
+    from .measure import KERNEL_NAMES
     m = len(points)
     nparts = len(res.parts)
-    summary = {
+    return {
         "program": "measuretool",
         "outdir": os.fspath(outdir),
         "parts": nparts,
@@ -302,12 +348,12 @@ def run(args):
         "no_value_fraction": measurer.no_value / max(1, m * nparts),
         "device": measurer.device,
         "files": files,
-        "wall_s": round(time.perf_counter() - t0, 3),
-        "measure_s": round(t_measure, 3),
     }
-    if comparisons:
-        summary["compare"] = [{k: v for k, v in c.items() if k != "pairs"} for c in comparisons]
-    lines = [f"measuretool: {nparts} part(s) {res.times[0]:g}-{res.times[-1]:g} s, {m} points, "
+
+
+def _summary_text(summary, res, measurer, selection, settings, files, comparisons) -> str:
+    lines = [f"measuretool: {summary['parts']} part(s) {res.times[0]:g}-{res.times[-1]:g} s, "
+             f"{summary['points']} points, "
              f"{', '.join(res.columns)}; {summary['kernel']} kernel h={measurer.h:g} m "
              f"({measurer.kernel_source}), on {measurer.device}",
              f"  no value (no {selection.text} particle within 2h or kernel sum < "
@@ -320,8 +366,7 @@ def run(args):
                         if c["excluded"] else ")"))
     lines.append("  wrote " + (", ".join(files[:6]) + (f" and {len(files) - 6} more"
                                                         if len(files) > 6 else "")))
-    emit(args, summary, "\n".join(lines))
-    return 0
+    return "\n".join(lines)
 
 
 def main(argv=None) -> int:
