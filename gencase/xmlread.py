@@ -72,132 +72,149 @@ def parse_file(path: str, drop_underscore: bool = True) -> XmlNode:
 
 
 def parse_string(text: str, file: str = "<string>", drop_underscore: bool = True) -> XmlNode:
-    line_of = _Lines(text)
-    n = len(text)
-    pos = 0
-    root = None
-    stack = []          # (node, dropped)
-    dropped_depth = 0   # >0 while inside an element whose name starts with '_'
+    """The element tree of ``text`` (``file``: the name errors give)."""
+    return _Parser(text, file, drop_underscore).parse()
 
-    def err(what, at, valid=None):
-        raise InputError(f"malformed XML: {what}", file=file, line=line_of(at),
+
+class _Parser:
+    """One pass over ``text``: ``stack`` holds the open elements, ``dropped_depth`` is > 0
+    while inside an element whose name starts with '_' (dropped with its content)."""
+
+    def __init__(self, text, file, drop_underscore):
+        self.text, self.file, self.drop_underscore = text, file, drop_underscore
+        self.line_of = _Lines(text)
+        self.root = None
+        self.stack = []
+        self.dropped_depth = 0
+
+    def err(self, what, at, valid=None):
+        raise InputError(f"malformed XML: {what}", file=self.file, line=self.line_of(at),
                          valid=valid or "GenCase XML needs matching <tag>...</tag> or <tag/>")
 
-    while pos < n:
-        lt = text.find("<", pos)
-        if lt < 0:
-            rest = text[pos:]
-            if rest.strip() and not stack:
-                err("text after the root element", pos)
-            if stack and not dropped_depth:
-                stack[-1].text += unescape(rest)
-            break
-        if lt > pos:
-            chunk = text[pos:lt]
-            if stack:
-                if not dropped_depth:
-                    stack[-1].text += unescape(chunk)
-            elif chunk.strip():
-                err("text outside the root element", pos)
+    def parse(self) -> XmlNode:
+        text, n, pos = self.text, len(self.text), 0
+        while pos < n:
+            lt = text.find("<", pos)
+            if lt < 0:
+                self._text(pos, n, "text after the root element")
+                break
+            if lt > pos:
+                self._text(pos, lt, "text outside the root element")
+            pos = self._markup(lt)
+        if self.stack:
+            top = self.stack[-1]
+            raise InputError(f"malformed XML: element <{top.tag}> opened at line {top.line} "
+                             f"is never closed (the document ends first)", file=self.file,
+                             line=top.line, valid=f"add </{top.tag}>")
+        if self.root is None:
+            raise InputError("malformed XML: no root element", file=self.file,
+                             valid="a DualSPHysics case starts with <case>")
+        _strip(self.root)
+        return self.root
+
+    def _text(self, start, end, outside):
+        """Character data text[start:end]: the open element's text; an error ``outside``
+        when it is not blank and no element is open."""
+        chunk = self.text[start:end]
+        if self.stack:
+            if not self.dropped_depth:
+                self.stack[-1].text += unescape(chunk)
+        elif chunk.strip():
+            self.err(outside, start)
+
+    def _markup(self, lt) -> int:
+        """The markup starting at ``lt`` (a '<'); returns the position after it."""
+        text = self.text
         if text.startswith("<!--", lt):
             end = text.find("-->", lt + 4)
             if end < 0:
-                err("comment not closed (missing -->)", lt)
-            pos = end + 3
-            continue
+                self.err("comment not closed (missing -->)", lt)
+            return end + 3
         if text.startswith("<![CDATA[", lt):
             end = text.find("]]>", lt)
             if end < 0:
-                err("CDATA section not closed", lt)
-            if stack and not dropped_depth:
-                stack[-1].text += text[lt + 9:end]
-            pos = end + 3
-            continue
+                self.err("CDATA section not closed", lt)
+            if self.stack and not self.dropped_depth:
+                self.stack[-1].text += text[lt + 9:end]
+            return end + 3
         if text.startswith("<?", lt):
             end = text.find("?>", lt)
             if end < 0:
-                err("processing instruction not closed (missing ?>)", lt)
-            pos = end + 2
-            continue
+                self.err("processing instruction not closed (missing ?>)", lt)
+            return end + 2
         if text.startswith("<!", lt):
             end = text.find(">", lt)
             if end < 0:
-                err("declaration not closed", lt)
-            pos = end + 1
-            continue
+                self.err("declaration not closed", lt)
+            return end + 1
         if text.startswith("</", lt):
-            m = _NAME_RE.match(text, lt + 2)
-            end = text.find(">", lt)
-            if not m or end < 0 or text[m.end():end].strip():
-                err("bad closing tag", lt)
-            name = m.group(0)
-            if not stack:
-                err(f"closing tag </{name}> without an opening tag", lt)
-            top = stack[-1]
-            if top.tag != name:
-                err(f"closing tag </{name}> does not match <{top.tag}> opened at line "
-                    f"{top.line}", lt, f"close <{top.tag}> first")
-            stack.pop()
-            if dropped_depth:
-                dropped_depth -= 1
-            pos = end + 1
-            continue
-        # an opening tag: find its end, respecting quoted values (which may hold < and >)
-        m = _NAME_RE.match(text, lt + 1)
-        if not m:
-            err("'<' not followed by an element name", lt,
-                "write &lt; for a literal '<' in text")
+            return self._closing_tag(lt)
+        return self._opening_tag(lt)
+
+    def _closing_tag(self, lt) -> int:
+        text = self.text
+        m = _NAME_RE.match(text, lt + 2)
+        end = text.find(">", lt)
+        if not m or end < 0 or text[m.end():end].strip():
+            self.err("bad closing tag", lt)
         name = m.group(0)
-        i = m.end()
+        if not self.stack:
+            self.err(f"closing tag </{name}> without an opening tag", lt)
+        top = self.stack[-1]
+        if top.tag != name:
+            self.err(f"closing tag </{name}> does not match <{top.tag}> opened at line "
+                     f"{top.line}", lt, f"close <{top.tag}> first")
+        self.stack.pop()
+        if self.dropped_depth:
+            self.dropped_depth -= 1
+        return end + 1
+
+    def _opening_tag(self, lt) -> int:
+        m = _NAME_RE.match(self.text, lt + 1)
+        if not m:
+            self.err("'<' not followed by an element name", lt,
+                     "write &lt; for a literal '<' in text")
+        name = m.group(0)
+        attrib, selfclose, i = self._attributes(name, lt, m.end())
+        node = XmlNode(tag=name, attrib=attrib, line=self.line_of(lt))
+        parent = self.stack[-1] if self.stack else None
+        hidden = self.dropped_depth > 0 or (self.drop_underscore and name.startswith("_"))
+        if parent is None:
+            if self.root is not None:
+                self.err(f"a second root element <{name}>", lt)
+            self.root = node
+        elif not hidden:
+            parent.children.append(node)
+        if not selfclose:
+            self.stack.append(node)
+            if hidden:
+                self.dropped_depth += 1
+        return i
+
+    def _attributes(self, name, lt, i):
+        """(attributes, self-closing, position after the tag) of the tag <name at ``lt``
+        whose attributes start at ``i``; quoted values may hold < and >."""
+        text, n = self.text, len(self.text)
         attrib = {}
         while True:
             am = _ATTR_RE.match(text, i)
             if am:
-                key = am.group(1)
-                attrib[key] = unescape(am.group(2)[1:-1])
+                attrib[am.group(1)] = unescape(am.group(2)[1:-1])
                 i = am.end()
                 continue
             j = i
             while j < n and text[j] in " \t\r\n":
                 j += 1
             if j >= n:
-                err(f"element <{name}> not closed (end of file inside the tag)", lt)
+                self.err(f"element <{name}> not closed (end of file inside the tag)", lt)
             if text[j] == ">":
-                selfclose = False
-                i = j + 1
-                break
+                return attrib, False, j + 1
             if text.startswith("/>", j):
-                selfclose = True
-                i = j + 2
-                break
+                return attrib, True, j + 2
             # an attribute without a value or quotes: report it
             bad = re.match(r"[^\s>/]+", text[j:])
-            err(f"bad attribute '{bad.group(0) if bad else text[j]}' in <{name}>", j,
-                'attributes are written name="value"')
-        node = XmlNode(tag=name, attrib=attrib, line=line_of(lt))
-        parent = stack[-1] if stack else None
-        hidden = dropped_depth > 0 or (drop_underscore and name.startswith("_"))
-        if parent is None:
-            if root is not None:
-                err(f"a second root element <{name}>", lt)
-            root = node
-        elif not hidden:
-            parent.children.append(node)
-        if not selfclose:
-            stack.append(node)
-            if hidden:
-                dropped_depth += 1
-        pos = i
-    if stack:
-        top = stack[-1]
-        raise InputError(f"malformed XML: element <{top.tag}> opened at line {top.line} is "
-                         f"never closed (the document ends first)", file=file, line=top.line,
-                         valid=f"add </{top.tag}>")
-    if root is None:
-        raise InputError("malformed XML: no root element", file=file,
-                         valid="a DualSPHysics case starts with <case>")
-    _strip(root)
-    return root
+            self.err(f"bad attribute '{bad.group(0) if bad else text[j]}' in <{name}>", j,
+                     'attributes are written name="value"')
 
 
 def _strip(node):

@@ -161,79 +161,12 @@ def parse_floatings(case, prm, dim: int, periodic: bool) -> list:
     pos = np.asarray(parts["pos"], np.float64)
     bodies = []
     for f in node.children:
-        if f.tag != "floating":
-            raise InputError(f"<{f.tag}> in <floatings> is not supported", line=f.line,
-                             valid="<floating mkbound=...>")
-        for ch in f.children:
-            if ch.tag in UNSUPPORTED_CHILDREN:
-                raise InputError(f"<floating><{ch.tag}> ({UNSUPPORTED_CHILDREN[ch.tag]}) is "
-                                 "not supported by this solver", line=ch.line,
-                                 valid="remove it (free floating body)")
-            if ch.tag not in SUPPORTED_CHILDREN:
-                raise InputError(f"<floating><{ch.tag}> is not supported by this solver",
-                                 line=ch.line, valid=", ".join(sorted(SUPPORTED_CHILDREN)))
-        mp_node = f.find("masspart")
-        if mp_node is not None and str(mp_node.get("value", "")).strip() != "distributed_bodymass":
-            raise InputError("<floating><masspart> with a value is not supported", line=mp_node.line,
-                             valid='omit it or <masspart value="distributed_bodymass"/>')
-        try:
-            mkbound = int(f.get("mkbound"))
-        except (TypeError, ValueError):
-            raise InputError(f"<floating mkbound='{f.get('mkbound')}'> is not one integer",
-                             line=f.line, valid='mkbound="N"') from None
-        blk = blocks.get(mkbound)
-        if blk is None or blk.count == 0:
-            raise InputError(f"<floating mkbound={mkbound}> has no floating particles",
-                             line=f.line, valid="a mkbound drawn in the geometry")
-        sel = (idp >= blk.begin) & (idp < blk.begin + blk.count)
-        if int(sel.sum()) != blk.count or not np.all(types[sel] == TYPE_FLOATING):
-            raise InputError(f"floating mkbound={mkbound}: ids {blk.begin}.. are not its "
-                             "floating particles", valid="rewrite the case with gencase")
+        _check_floating_children(f)
+        mkbound, blk, sel = _body_particles(f, blocks, idp, types)
         n = int(blk.count)
-        p = pos[sel]
-        # mass: what gencase computed, else from the XML as GenCase does
-        if f.get("computed_massbody") is not None:
-            mass = float(f.get("computed_massbody"))
-        elif f.get("rhopbody") is not None:
-            mass = n * float(f.get("rhopbody")) * vol
-        elif f.get("relativeweight") is not None:
-            mass = n * float(f.get("relativeweight")) * rho0 * vol
-        elif f.find("massbody") is not None:
-            mass = float(f.find("massbody").get("value"))
-        elif f.find("rhopbody") is not None:
-            mass = n * float(f.find("rhopbody").get("value")) * vol
-        else:
-            raise InputError(f"<floating mkbound={mkbound}> needs rhopbody, relativeweight or "
-                             "<massbody>", line=f.line, valid='rhopbody="500"')
-        if not mass > 0:
-            raise InputError(f"floating mkbound={mkbound}: mass {mass} must be > 0", line=f.line,
-                             valid="a positive massbody or density")
+        mass = _body_mass(f, mkbound, n, rho0, vol)
         massp = mass / n
-        if f.get("computed_center") is not None:
-            center = _floats(f.get("computed_center"), 3, "centre", f.line)
-        elif f.find("center") is not None:
-            center = _vec(f.find("center"))
-        else:
-            center = p.mean(axis=0)
-        r = p - center
-        inertia = massp * (np.eye(3) * (r * r).sum() - r.T @ r)
-        if f.find("inertiafull") is not None:
-            rows = f.find("inertiafull").findall("values")
-            try:
-                inertia = np.array([[float(rows[i].get(f"v{i + 1}{j + 1}")) for j in range(3)]
-                                    for i in range(3)], np.float64)
-            except (IndexError, TypeError, ValueError):
-                raise InputError("<inertiafull> needs three <values v11.. v33>",
-                                 line=f.find("inertiafull").line,
-                                 valid='<values v11="1" v12="0" v13="0"/> (three rows)') from None
-        elif f.find("inertia") is not None:
-            inertia = np.diag(_vec(f.find("inertia")))
-        elif f.get("computed_inertia") is not None:
-            inertia = _floats(f.get("computed_inertia"), 9, "inertia", f.line).reshape(3, 3)
-        if abs(np.linalg.det(inertia)) <= 1e-30 * max(1.0, np.abs(inertia).max()) ** 3:
-            raise InputError(f"floating mkbound={mkbound}: the inertia tensor is singular "
-                             f"({inertia.ravel().tolist()})", line=f.line,
-                             valid="a body with particles in two directions, or <inertia>")
+        center, inertia = _body_centre_inertia(f, mkbound, massp, pos[sel])
         dof_lin = np.ones(3)
         dof_ang = np.ones(3)
         for tag, dof in (("translationDOF", dof_lin), ("rotationDOF", dof_ang)):
@@ -246,6 +179,104 @@ def parse_floatings(case, prm, dim: int, periodic: bool) -> list:
         bodies.append(BodySpec(mkbound=mkbound, mk=int(blk.mk), begin=int(blk.begin), count=n,
                                mass=mass, massp=massp, center=center, inertia=inertia,
                                dof_lin=dof_lin, dof_ang=dof_ang, vel0=vel0, omega0=omega0))
+    _check_bodies_cover_particles(case, bodies)
+    return bodies
+
+
+def _check_floating_children(f):
+    """InputError for a child of <floatings> other than <floating>, or a child of
+    <floating> (or a <masspart> value) this solver does not build."""
+    if f.tag != "floating":
+        raise InputError(f"<{f.tag}> in <floatings> is not supported", line=f.line,
+                         valid="<floating mkbound=...>")
+    for ch in f.children:
+        if ch.tag in UNSUPPORTED_CHILDREN:
+            raise InputError(f"<floating><{ch.tag}> ({UNSUPPORTED_CHILDREN[ch.tag]}) is "
+                             "not supported by this solver", line=ch.line,
+                             valid="remove it (free floating body)")
+        if ch.tag not in SUPPORTED_CHILDREN:
+            raise InputError(f"<floating><{ch.tag}> is not supported by this solver",
+                             line=ch.line, valid=", ".join(sorted(SUPPORTED_CHILDREN)))
+    mp_node = f.find("masspart")
+    if mp_node is not None and str(mp_node.get("value", "")).strip() != "distributed_bodymass":
+        raise InputError("<floating><masspart> with a value is not supported", line=mp_node.line,
+                         valid='omit it or <masspart value="distributed_bodymass"/>')
+
+
+def _body_particles(f, blocks, idp, types):
+    """(mkbound, its mk block, mask of its particles) of one <floating>."""
+    try:
+        mkbound = int(f.get("mkbound"))
+    except (TypeError, ValueError):
+        raise InputError(f"<floating mkbound='{f.get('mkbound')}'> is not one integer",
+                         line=f.line, valid='mkbound="N"') from None
+    blk = blocks.get(mkbound)
+    if blk is None or blk.count == 0:
+        raise InputError(f"<floating mkbound={mkbound}> has no floating particles",
+                         line=f.line, valid="a mkbound drawn in the geometry")
+    sel = (idp >= blk.begin) & (idp < blk.begin + blk.count)
+    if int(sel.sum()) != blk.count or not np.all(types[sel] == TYPE_FLOATING):
+        raise InputError(f"floating mkbound={mkbound}: ids {blk.begin}.. are not its "
+                         "floating particles", valid="rewrite the case with gencase")
+    return mkbound, blk, sel
+
+
+def _body_mass(f, mkbound, n, rho0, vol) -> float:
+    """The body's mass [kg]: what gencase computed, else from the XML as GenCase does
+    (``n`` particles of volume ``vol`` [m^dim])."""
+    if f.get("computed_massbody") is not None:
+        mass = float(f.get("computed_massbody"))
+    elif f.get("rhopbody") is not None:
+        mass = n * float(f.get("rhopbody")) * vol
+    elif f.get("relativeweight") is not None:
+        mass = n * float(f.get("relativeweight")) * rho0 * vol
+    elif f.find("massbody") is not None:
+        mass = float(f.find("massbody").get("value"))
+    elif f.find("rhopbody") is not None:
+        mass = n * float(f.find("rhopbody").get("value")) * vol
+    else:
+        raise InputError(f"<floating mkbound={mkbound}> needs rhopbody, relativeweight or "
+                         "<massbody>", line=f.line, valid='rhopbody="500"')
+    if not mass > 0:
+        raise InputError(f"floating mkbound={mkbound}: mass {mass} must be > 0", line=f.line,
+                         valid="a positive massbody or density")
+    return mass
+
+
+def _body_centre_inertia(f, mkbound, massp, p):
+    """(centre [m], inertia tensor [kg m^2] about it) of a body of particles at ``p`` of
+    mass ``massp`` each: given in the XML or by gencase, else from the particles."""
+    if f.get("computed_center") is not None:
+        center = _floats(f.get("computed_center"), 3, "centre", f.line)
+    elif f.find("center") is not None:
+        center = _vec(f.find("center"))
+    else:
+        center = p.mean(axis=0)
+    r = p - center
+    inertia = massp * (np.eye(3) * (r * r).sum() - r.T @ r)
+    if f.find("inertiafull") is not None:
+        rows = f.find("inertiafull").findall("values")
+        try:
+            inertia = np.array([[float(rows[i].get(f"v{i + 1}{j + 1}")) for j in range(3)]
+                                for i in range(3)], np.float64)
+        except (IndexError, TypeError, ValueError):
+            raise InputError("<inertiafull> needs three <values v11.. v33>",
+                             line=f.find("inertiafull").line,
+                             valid='<values v11="1" v12="0" v13="0"/> (three rows)') from None
+    elif f.find("inertia") is not None:
+        inertia = np.diag(_vec(f.find("inertia")))
+    elif f.get("computed_inertia") is not None:
+        inertia = _floats(f.get("computed_inertia"), 9, "inertia", f.line).reshape(3, 3)
+    if abs(np.linalg.det(inertia)) <= 1e-30 * max(1.0, np.abs(inertia).max()) ** 3:
+        raise InputError(f"floating mkbound={mkbound}: the inertia tensor is singular "
+                         f"({inertia.ravel().tolist()})", line=f.line,
+                         valid="a body with particles in two directions, or <inertia>")
+    return center, inertia
+
+
+def _check_bodies_cover_particles(case, bodies):
+    """Every floating mk has a body and the bodies' ids are contiguous; sorts ``bodies`` by
+    their first id."""
     floating_mk = {int(b.mk) for b in case.mk_blocks if int(b.type) == TYPE_FLOATING
                    and b.count > 0}
     missing = floating_mk - {b.mk for b in bodies}
@@ -258,7 +289,6 @@ def parse_floatings(case, prm, dim: int, periodic: bool) -> list:
             raise InputError("the floating particles' ids are not contiguous",
                              valid="rewrite the case with gencase (ids: fixed, moving, "
                              "floating, fluid)")
-    return bodies
 
 
 # ------------------------------------------------------------------ kernels
