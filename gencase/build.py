@@ -604,88 +604,101 @@ class Case:
         if not self.flag(ini, "active", True):
             self.initialize_nodes.update(id(c) for c in ini.children)   # switched off
             return
-        f32 = np.float32
         for fv in ini.children:
             if fv.tag != "fluidvelocity":
                 continue
             self.initialize_nodes.add(id(fv))
             if not self.flag(fv, "active", True):
                 continue
-            for c in fv.children:
-                if c.tag not in ("onlypos", "direction", "velocity", "velocity2", "velocity3"):
-                    raise self.err(c, f"unknown element <{c.tag}> in <fluidvelocity>",
-                                   closest_name(c.tag, ["onlypos", "direction", "velocity",
-                                                        "velocity2", "velocity3"]))
-            dn = fv.find("direction")
-            if dn is None:
-                raise self.err(fv, "<fluidvelocity> has no <direction>",
-                               '<direction x="1" y="0" z="0" />')
-            d = np.array([self.val(dn, k, 0.0) for k in "xyz"], dtype=f32)
-            nd = f32(np.sqrt(np.sum(d * d, dtype=f32)))
-            d = (d / nd).astype(f32) if nd > 0 else d
-            prof = [t for t in ("velocity", "velocity2", "velocity3") if fv.find(t) is not None]
-            if len(prof) > 1:
-                raise self.err(fv, "several definitions for velocity in <fluidvelocity>",
-                               "one of <velocity>, <velocity2>, <velocity3>")
-            if not prof:
-                raise self.err(fv, "<fluidvelocity> has no <velocity>",
-                               '<velocity v="2" />, <velocity2 v v2 z z2 /> or '
-                               '<velocity3 v v2 v3 z z2 z3 />')
-            pn = fv.find(prof[0])
+            self.fluid_velocity(fv)
 
-            def need(k):
-                v = self.val(pn, k)
-                if v is None:
-                    raise self.err(pn, f"<{pn.tag}> has no {k}",
-                                   {"velocity": "v", "velocity2": "v, v2, z, z2",
-                                    "velocity3": "v, v2, v3, z, z2, z3"}[pn.tag])
-                return f32(v)
-            mkset = self.mk_filter(fv, self.vars.substitute(fv.get("mkfluid", ""), self.file,
-                                                            fv.line))
-            sel = self.type == TYPE_FLUID
-            if mkset is not None:
-                sel &= np.isin(self.mk.astype(np.int64) - 1, sorted(mkset))
-            op = fv.find("onlypos")
-            if op is not None and self.flag(op, "active", True):
-                for tag, cmp, dflt in (("posmin", np.greater_equal, -np.inf),
-                                       ("posmax", np.less_equal, np.inf)):
-                    pn2 = op.find(tag)
-                    if pn2 is not None:
-                        lim = np.array([self.val(pn2, k, dflt) for k in "xyz"])
-                        sel &= np.all(cmp(self.pos, lim), axis=1)
-            z = self.pos[sel, 2].astype(f32)
-            rec = {"mkfluid": fv.get("mkfluid", ""), "direction": d.tolist(),
-                   "line": fv.line}
-            if pn.tag == "velocity":
-                v = need("v")
-                mag = np.full(z.shape, v, dtype=f32)
-                rec.update(profile="uniform", v=float(v))
-            elif pn.tag == "velocity2":
-                v1, v2, z1, z2 = need("v"), need("v2"), need("z"), need("z2")
-                if z2 == z1:
-                    raise self.err(pn, "<velocity2> with z2 equal to z",
-                                   "two different heights z and z2")
-                m2 = f32((v2 - v1) / (z2 - z1))
-                b2 = f32(v1 - m2 * z1)
-                mag = (m2 * z + b2).astype(f32)
-                rec.update(profile="linear", v=[float(v1), float(v2)], z=[float(z1), float(z2)],
-                           m=float(m2), b=float(b2))
-            else:
-                vv = [need(k) for k in ("v", "v2", "v3")]
-                zz = [need(k) for k in ("z", "z2", "z3")]
-                M = np.array([[zi * zi, zi, 1.0] for zi in zz], dtype=np.float64)
-                if abs(np.linalg.det(M)) < 1e-300 or len({float(x) for x in zz}) < 3:
-                    raise self.err(pn, "<velocity3> needs three different heights",
-                                   "z, z2 and z3 all different")
-                inv = np.linalg.inv(M).astype(f32)
-                a3, b3, c3 = (f32(inv[i, 0] * vv[0] + inv[i, 1] * vv[1] + inv[i, 2] * vv[2])
-                              for i in range(3))
-                mag = (a3 * z * z + b3 * z + c3).astype(f32)
-                rec.update(profile="parabolic", v=[float(x) for x in vv],
-                           z=[float(x) for x in zz], a=float(a3), b=float(b3), c=float(c3))
-            self.vel[sel] = (mag[:, None] * d[None, :]).astype(f32)
-            rec["count"] = int(sel.sum())
-            self.initialize_applied.append(rec)
+    def fluid_velocity(self, fv):
+        """One active <fluidvelocity> of special_initialize applied to self.vel."""
+        f32 = np.float32
+        for c in fv.children:
+            if c.tag not in ("onlypos", "direction", "velocity", "velocity2", "velocity3"):
+                raise self.err(c, f"unknown element <{c.tag}> in <fluidvelocity>",
+                               closest_name(c.tag, ["onlypos", "direction", "velocity",
+                                                    "velocity2", "velocity3"]))
+        dn = fv.find("direction")
+        if dn is None:
+            raise self.err(fv, "<fluidvelocity> has no <direction>",
+                           '<direction x="1" y="0" z="0" />')
+        d = np.array([self.val(dn, k, 0.0) for k in "xyz"], dtype=f32)
+        nd = f32(np.sqrt(np.sum(d * d, dtype=f32)))
+        d = (d / nd).astype(f32) if nd > 0 else d
+        prof = [t for t in ("velocity", "velocity2", "velocity3") if fv.find(t) is not None]
+        if len(prof) > 1:
+            raise self.err(fv, "several definitions for velocity in <fluidvelocity>",
+                           "one of <velocity>, <velocity2>, <velocity3>")
+        if not prof:
+            raise self.err(fv, "<fluidvelocity> has no <velocity>",
+                           '<velocity v="2" />, <velocity2 v v2 z z2 /> or '
+                           '<velocity3 v v2 v3 z z2 z3 />')
+        sel = self.fluid_velocity_selection(fv)
+        z = self.pos[sel, 2].astype(f32)
+        rec = {"mkfluid": fv.get("mkfluid", ""), "direction": d.tolist(),
+               "line": fv.line}
+        mag = self.velocity_profile(fv.find(prof[0]), z, rec)
+        self.vel[sel] = (mag[:, None] * d[None, :]).astype(f32)
+        rec["count"] = int(sel.sum())
+        self.initialize_applied.append(rec)
+
+    def fluid_velocity_selection(self, fv):
+        """The fluid particles of a <fluidvelocity>: its mkfluid filter and <onlypos> box."""
+        mkset = self.mk_filter(fv, self.vars.substitute(fv.get("mkfluid", ""), self.file,
+                                                        fv.line))
+        sel = self.type == TYPE_FLUID
+        if mkset is not None:
+            sel &= np.isin(self.mk.astype(np.int64) - 1, sorted(mkset))
+        op = fv.find("onlypos")
+        if op is not None and self.flag(op, "active", True):
+            for tag, cmp, dflt in (("posmin", np.greater_equal, -np.inf),
+                                   ("posmax", np.less_equal, np.inf)):
+                pn2 = op.find(tag)
+                if pn2 is not None:
+                    lim = np.array([self.val(pn2, k, dflt) for k in "xyz"])
+                    sel &= np.all(cmp(self.pos, lim), axis=1)
+        return sel
+
+    def velocity_profile(self, pn, z, rec):
+        """The speed (float32) at heights ``z`` of a <velocity>, <velocity2> or <velocity3>
+        node ``pn``; its coefficients go into ``rec``."""
+        f32 = np.float32
+
+        def need(k):
+            v = self.val(pn, k)
+            if v is None:
+                raise self.err(pn, f"<{pn.tag}> has no {k}",
+                               {"velocity": "v", "velocity2": "v, v2, z, z2",
+                                "velocity3": "v, v2, v3, z, z2, z3"}[pn.tag])
+            return f32(v)
+        if pn.tag == "velocity":
+            v = need("v")
+            rec.update(profile="uniform", v=float(v))
+            return np.full(z.shape, v, dtype=f32)
+        if pn.tag == "velocity2":
+            v1, v2, z1, z2 = need("v"), need("v2"), need("z"), need("z2")
+            if z2 == z1:
+                raise self.err(pn, "<velocity2> with z2 equal to z",
+                               "two different heights z and z2")
+            m2 = f32((v2 - v1) / (z2 - z1))
+            b2 = f32(v1 - m2 * z1)
+            rec.update(profile="linear", v=[float(v1), float(v2)], z=[float(z1), float(z2)],
+                       m=float(m2), b=float(b2))
+            return (m2 * z + b2).astype(f32)
+        vv = [need(k) for k in ("v", "v2", "v3")]
+        zz = [need(k) for k in ("z", "z2", "z3")]
+        M = np.array([[zi * zi, zi, 1.0] for zi in zz], dtype=np.float64)
+        if abs(np.linalg.det(M)) < 1e-300 or len({float(x) for x in zz}) < 3:
+            raise self.err(pn, "<velocity3> needs three different heights",
+                           "z, z2 and z3 all different")
+        inv = np.linalg.inv(M).astype(f32)
+        a3, b3, c3 = (f32(inv[i, 0] * vv[0] + inv[i, 1] * vv[1] + inv[i, 2] * vv[2])
+                      for i in range(3))
+        rec.update(profile="parabolic", v=[float(x) for x in vv],
+                   z=[float(x) for x in zz], a=float(a3), b=float(b3), c=float(c3))
+        return (a3 * z * z + b3 * z + c3).astype(f32)
 
     def density_depth(self, v):
         """<densitydepth mkfluid=k>: hydrostatic density below a given still-water level
