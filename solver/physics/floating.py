@@ -179,7 +179,18 @@ def parse_floatings(case, prm, dim: int, periodic: bool) -> list:
         bodies.append(BodySpec(mkbound=mkbound, mk=int(blk.mk), begin=int(blk.begin), count=n,
                                mass=mass, massp=massp, center=center, inertia=inertia,
                                dof_lin=dof_lin, dof_ang=dof_ang, vel0=vel0, omega0=omega0))
-    _check_bodies_cover_particles(case, bodies)
+    floating_mk = {int(b.mk) for b in case.mk_blocks if int(b.type) == TYPE_FLOATING
+                   and b.count > 0}
+    missing = floating_mk - {b.mk for b in bodies}
+    if missing:
+        raise InputError(f"floating particles of mk {sorted(missing)} have no <floating> entry",
+                         valid="rewrite the case with gencase")
+    bodies.sort(key=lambda b: b.begin)
+    for a, b in zip(bodies, bodies[1:]):
+        if b.begin != a.begin + a.count:
+            raise InputError("the floating particles' ids are not contiguous",
+                             valid="rewrite the case with gencase (ids: fixed, moving, "
+                             "floating, fluid)")
     return bodies
 
 
@@ -273,22 +284,6 @@ def _body_centre_inertia(f, mkbound, massp, p):
                          valid="a body with particles in two directions, or <inertia>")
     return center, inertia
 
-
-def _check_bodies_cover_particles(case, bodies):
-    """Every floating mk has a body and the bodies' ids are contiguous; sorts ``bodies`` by
-    their first id."""
-    floating_mk = {int(b.mk) for b in case.mk_blocks if int(b.type) == TYPE_FLOATING
-                   and b.count > 0}
-    missing = floating_mk - {b.mk for b in bodies}
-    if missing:
-        raise InputError(f"floating particles of mk {sorted(missing)} have no <floating> entry",
-                         valid="rewrite the case with gencase")
-    bodies.sort(key=lambda b: b.begin)
-    for a, b in zip(bodies, bodies[1:]):
-        if b.begin != a.begin + a.count:
-            raise InputError("the floating particles' ids are not contiguous",
-                             valid="rewrite the case with gencase (ids: fixed, moving, "
-                             "floating, fluid)")
 
 
 # ------------------------------------------------------------------ kernels
