@@ -65,7 +65,6 @@ each part) and ``sim.restart_path``; the hook restores its zone state from them
 (DualSPHysics refuses such restarts; FlumeSPH's inout module supports them).
 """
 
-
 from __future__ import annotations
 
 import os
