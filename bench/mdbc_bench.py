@@ -35,7 +35,8 @@ def build_case(dp):
 
 
 def timed_steps(case, device, boundary, warmup, steps):
-    from sphsolver.run import Simulation, resolved_parameters
+    from sphsolver.case_support import resolved_parameters
+    from sphsolver.simulation import Simulation
     sim = Simulation(case, device, resolved_parameters(case, {"Boundary": boundary}))
     sim.initialise()
     sim.run_steps(warmup)

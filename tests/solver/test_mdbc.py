@@ -10,7 +10,8 @@ import warp as wp
 import casebuild as cb
 from sphsolver.io import XmlNode, list_parts, read_part
 from sphsolver.physics.boundary_mdbc import launch_correction
-from sphsolver.run import Simulation, resolved_parameters
+from sphsolver.case_support import resolved_parameters
+from sphsolver.simulation import Simulation
 
 DP = 0.02
 
@@ -119,7 +120,7 @@ def test_normals_turn_with_a_rotating_motion(tmp_path):
           anglesunits="degrees")], ref=0)])
     cb.set_domain(case, (-0.3, 0.0, -0.3), (0.6, 0.0, 0.4))
     assert cb.run_cli(case, tmp_path, "--tmax", "0.02", "--tout", "0.02") == 0
-    from sphsolver.run import read_restart
+    from sphsolver.run_parts import read_restart
     a, at, _ = read_restart(list_parts(tmp_path)[-1])
     mv = a["type"] == 1
     c = np.array([0.15, 0.0, 0.05])
