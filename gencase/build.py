@@ -154,14 +154,8 @@ class Case:
         self.hydrostatic()
         self.initials(casedef)
         self.special_initialize()
-        self.normal, self.normals_missing = build_normals(self, root)
-        if self.normal is not None:
-            ini = root.find("execution")
-            ini = ini.find("special") if ini is not None else None
-            ini = ini.find("initialize") if ini is not None else None
-            if ini is not None:      # applied here: not passed on to the solver
-                self.initialize_nodes.update(id(c) for c in ini.children
-                                             if c.tag.startswith("boundnormal_"))
+        self.normal, self.normals_missing, used = build_normals(self, root)
+        self.initialize_nodes.update(used)      # applied here: not passed on to the solver
         self.floating_data(casedef)
 
     def read_constants(self, casedef):

@@ -257,10 +257,11 @@ class NormalsBuilder:
 
 
 def build_normals(case, root):
-    """(normals, missing): the (N, 3) float32 normals [m] of ``case`` from
+    """(normals, missing, used): the (N, 3) float32 normals [m] of ``case`` from
     ``<casedef><normals>`` and then ``<execution><special><initialize><boundnormal_*>``
-    (None when the XML has neither), and the operations it did not compute (list of text;
-    the solver refuses mDBC for such a case, naming them)."""
+    (None when the XML has neither), the operations it did not compute (list of text; the
+    solver refuses mDBC for such a case, naming them) and the ids of the ``<initialize>``
+    children it read (gencase does not pass them on to the solver)."""
     builder = NormalsBuilder(case)
     found = False
     casedef = root.find("casedef")
@@ -279,8 +280,9 @@ def build_normals(case, root):
             found = True
             if case.flag(ini, "active", True):
                 nodes += [(n, INITIALIZE_TAGS.get(n.tag)) for n in mine]
+    used = {id(n) for n, _ in nodes if n.tag.startswith("boundnormal_")}
     if not found:
-        return None, []
+        return None, [], used
     for node, kind in nodes:
         if node.tag in ("svshapes", "maxsizeh"):
             continue
@@ -293,4 +295,4 @@ def build_normals(case, root):
             raise case.err(node, f"unknown element <{node.tag}> in <{where}>",
                            closest_name(node.tag, valid))
         builder.apply(node, kind)
-    return builder.normal, builder.missing
+    return builder.normal, builder.missing, used
