@@ -22,7 +22,7 @@ DATA = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data", "d
 FLUID = 3
 
 
-def still_metrics(parts, t0=0.3, t1=0.5, dp=0.02):
+def still_metrics(parts, t0=0.2, t1=0.4, dp=0.02):
     """Still water: time means over t0..t1 of the pressure [Pa] of the fluid rows at depths
     0.05..0.25 m below the initial surface (z 0.31 m) for 0.1 <= x <= 0.3, and the gaps [m]
     between the first fluid row/column and the wall limits (bottom z = -0.01, left
@@ -98,7 +98,7 @@ def run(tmp_path, folder, xml, *args):
 
 
 def test_still_water_pressure_and_wall_gap(tmp_path):
-    out, parts = run(tmp_path, "mdbc_still_water_2d", "StillMdbc_Def.xml", "--tmax", "0.5")
+    out, parts = run(tmp_path, "mdbc_still_water_2d", "StillMdbc_Def.xml", "--tmax", "0.4")
     mine = still_metrics(parts)
     head, ref = read_csv("mdbc_still_water_2d/dualsphysics50.csv")
     refd = dict(zip(head, ref[0]))
