@@ -43,7 +43,8 @@ from ..neighbours import CellGrid, cell_hi, cell_lo, cell_linear
 from ..state import Consts
 from .motion import MotionSeg, _angle, _rotate
 
-DETERM_LIMIT = 1.0e-3     # float 1e-3f in DualSPHysics, compared in double
+# DualSPHysics's determinant limit is the float 1e-3f, compared with a double determinant
+DETERM_LIMIT = float(np.float32(1.0e-3))
 TYPE_MOVING, TYPE_FLOATING = 1, 2
 
 _CACHE = {}
