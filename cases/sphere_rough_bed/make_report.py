@@ -228,34 +228,56 @@ def plots(out, prof_mean, runs, forces_p):
 
 
 def build(out, tstart=None):
-    gc = read_json(os.path.join(out, NAME + ".json"), "gencase")
-    run = read_json(os.path.join(out, "Run.json"), "sphsolver")
-    dp = float(gc["dp"])
-    counts = gc["counts"]
-    t1 = TABLE1.get(round(dp, 6))
-    flow = flow_means(os.path.join(out, "flow", "flow_means.csv"))
-    fp = force_means(os.path.join(out, "forces", "sphere_pressure"))
-    fs = force_means(os.path.join(out, "forces", "sphere_sph"))
-    fser = force_series(os.path.join(out, "forces", "sphere_pressure"))
+    r = read_results(out)
+    made = plots(out, r["prof"], r["runs"], r["fser"])
+    # a run continued with --resume has one sphsolver row per segment; Run.json holds the last
+    solver_rows = [fnum(row["wall_s"]) for row in r["steps"] if row["step"] == "sphsolver"]
+    wall_s = sum(solver_rows) if solver_rows else fnum(r["run"].get("wall_time_s"))
+    device = r["run"].get("device_name") or r["run"].get("device") or "?"
+    values = report_values(r, wall_s / 3600, device)
+    with open(os.path.join(out, "report_values.csv"), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["quantity", "ours", "paper", "unit", "note"])
+        for q, o, p, u, n in values:
+            w.writerow([q, o, "" if p is None else p, u, n])
+    L = (summary_lines(out, r, wall_s, device) + values_lines(values)
+         + profile_lines(r["prof"], made) + closing_lines(r, made))
+    with open(os.path.join(out, "report.md"), "w", encoding="utf-8") as f:
+        f.write("\n".join(L) + "\n")
+    return values
+
+
+def read_results(out) -> dict:
+    """What the pipeline's steps wrote in ``out``: gencase's and sphsolver's JSON, flowtool's
+    and computeforces's means, the force series, measuretool's profiles (with the last
+    part's), the isosurface files, the step wall times and the sibling runs."""
+    r = {"gc": read_json(os.path.join(out, NAME + ".json"), "gencase"),
+         "run": read_json(os.path.join(out, "Run.json"), "sphsolver")}
+    r["dp"] = float(r["gc"]["dp"])
+    r["flow"] = flow_means(os.path.join(out, "flow", "flow_means.csv"))
+    r["fp"] = force_means(os.path.join(out, "forces", "sphere_pressure"))
+    r["fs"] = force_means(os.path.join(out, "forces", "sphere_sph"))
+    r["fser"] = force_series(os.path.join(out, "forces", "sphere_pressure"))
     prof = read_profiles(need(os.path.join(out, "measure", "profiles.csv"), "measuretool"))
     last = read_profiles(need(os.path.join(out, "measure", "profiles_last.csv"), "measuretool"))
     for lab, p in last.items():
         if lab in prof:
             prof[lab]["last"] = p["last"]
-    iso = sorted(glob.glob(os.path.join(out, "iso", "Surface_*.vtp")))
-    steps = []
+    r["prof"] = prof
+    r["iso"] = sorted(glob.glob(os.path.join(out, "iso", "Surface_*.vtp")))
+    r["steps"] = []
     sw = os.path.join(out, "steps_wall.csv")
     if os.path.isfile(sw):
-        steps = read_rows(sw, "run.sh")
-    runs = sibling_runs(out)
-    made = plots(out, prof, runs, fser)
+        r["steps"] = read_rows(sw, "run.sh")
+    r["runs"] = sibling_runs(out)
+    return r
 
-    # a run continued with --resume has one sphsolver row per segment; Run.json holds the last
-    solver_rows = [fnum(r["wall_s"]) for r in steps if r["step"] == "sphsolver"]
-    wall_s = sum(solver_rows) if solver_rows else fnum(run.get("wall_time_s"))
-    wall_h = wall_s / 3600
-    device = run.get("device_name") or run.get("device") or "?"
-    values = [
+
+def report_values(r, wall_h, device) -> list:
+    """(quantity, ours, paper or None, unit, how) rows of report_values.csv."""
+    dp, counts, flow, fp, fs = r["dp"], r["gc"]["counts"], r["flow"], r["fp"], r["fs"]
+    t1 = TABLE1.get(round(dp, 6))
+    return [
         ("nfluid", counts["fluid"], t1[0] if t1 else None, "-", "gencase, Table 1 at this dp"),
         ("nfixed", counts["fixed"], t1[1] if t1 else None, "-", "gencase, Table 1 at this dp"),
         ("ntotal", counts["fluid"] + counts["fixed"], sum(t1) if t1 else None, "-", "gencase"),
@@ -274,12 +296,11 @@ def build(out, tstart=None):
         ("solver_wall_h", wall_h, PAPER["wall_h_2mm"] if round(dp, 6) == 0.002 else None, "h",
          f"sphsolver on {device}; paper: dp 2 mm on a Tesla K20c"),
     ]
-    with open(os.path.join(out, "report_values.csv"), "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(["quantity", "ours", "paper", "unit", "note"])
-        for q, o, p, u, n in values:
-            w.writerow([q, o, "" if p is None else p, u, n])
 
+
+def summary_lines(out, r, wall_s, device) -> list:
+    """The report's title and the run in a few lines."""
+    gc, run, flow, dp = r["gc"], r["run"], r["flow"], r["dp"]
     ta = flow["inlet"]["tstart"]
     tb = flow["inlet"]["tend"]
     L = []
@@ -299,6 +320,12 @@ def build(out, tstart=None):
         L.append(f"- **coarse check run** (dp = {dp * 1000:g} mm > 4 mm, {fnum(run.get('time_simulated')):.3g} s "
                  "simulated): the numbers below test the pipeline, they are not a validation")
     L.append("")
+    return L
+
+
+def values_lines(values) -> list:
+    """Our values beside the paper's, as a table, and where the paper's come from."""
+    L = []
     L.append("## Our values beside the paper's\n")
     L.append("| quantity | FlumeSPH | paper | difference | unit | how |")
     L.append("|---|---|---|---|---|---|")
@@ -314,6 +341,12 @@ def build(out, tstart=None):
              f"U = {U_REF} m/s (the characteristic velocity of Papanicolaou et al.) and "
              f"A = πD²/4 = {A_REF:.4e} m² (D = {D_SPHERE} m); the paper integrated the pressure "
              "over the sphere (x: drag, z: lift).\n")
+    return L
+
+
+def profile_lines(prof, made) -> list:
+    """The velocity profiles P2-P11: the plot and a table of the time means."""
+    L = []
     L.append("## Velocity profiles P2–P11\n")
     L.append("Streamwise velocity u (vel.x) on the centre line y = 0.15 m, x = 0.35 m + x_rel "
              "(Table 2; P6 over the sphere), z = 0 … 0.2 m every 1 mm (measuretool, Wendland "
@@ -335,6 +368,13 @@ def build(out, tstart=None):
         L.append(f"| {lab} | {xs[lab]:.2f} | {fmt(at(0.05))} | {fmt(at(0.10))} | {fmt(at(0.15))} | "
                  f"{fmt(max(finite)) if finite else '—'} |")
     L.append("")
+    return L
+
+
+def closing_lines(r, made) -> list:
+    """Convergence, forces, free surface and the pipeline's step times."""
+    runs, iso, steps = r["runs"], r["iso"], r["steps"]
+    L = []
     L.append("## Convergence (P10)\n")
     L.append("Time-mean profile P10 of every run folder beside this one (the paper's Fig. 4): "
              + ", ".join(f"dp = {dp_ * 1000:g} mm (`{os.path.basename(d_)}`)" for dp_, d_, _ in runs) + ".\n")
@@ -350,14 +390,12 @@ def build(out, tstart=None):
         L.append("| step | wall time (s) |")
         L.append("|---|---|")
         tot = 0.0
-        for r in steps:
-            L.append(f"| {r['step']} | {fnum(r['wall_s']):.1f} |")
-            tot += fnum(r["wall_s"])
+        for row in steps:
+            L.append(f"| {row['step']} | {fnum(row['wall_s']):.1f} |")
+            tot += fnum(row["wall_s"])
         L.append(f"| total (before this report) | {tot:.1f} |")
         L.append("")
-    with open(os.path.join(out, "report.md"), "w", encoding="utf-8") as f:
-        f.write("\n".join(L) + "\n")
-    return values
+    return L
 
 
 def main(argv=None) -> int:
