@@ -18,9 +18,9 @@ from sphsolver import params as sph_params
 from sphsolver.errors import InputError, closest_name
 from sphsolver.io import CaseData, MkBlock, XmlNode
 
-from .commands import Interpreter
+from .commands import Interpreter, int_list, missing_attribute, warn_unused_attributes
 from .expr import Variables, format_number
-from .grid import Canvas
+from .grid import FREE_COVERED, Canvas
 
 TYPE_FIXED, TYPE_MOVING, TYPE_FLOATING, TYPE_FLUID = 0, 1, 2, 3
 
@@ -36,14 +36,17 @@ EXECUTION_CHILDREN = {"parameters", "special", "constants", "particles", "userva
 
 
 class Case:
-    def __init__(self, root: XmlNode, file: str, dp_override=None, allow_no_fluid=False):
-        self.allow_no_fluid = allow_no_fluid
+    def __init__(self, root: XmlNode, file: str, dp_override=None):
         self.root = root
         self.file = file
         self.casedir = os.path.dirname(os.path.abspath(file))
         self.dp_override = dp_override
         self.vars = Variables()
-        self.messages = []
+        self.warnings = []     # "file:line: what" for what is accepted but not used
+
+    def warn(self, message):
+        if message not in self.warnings:
+            self.warnings.append(message)
 
     def err(self, node, what, valid=None):
         return InputError(what, file=self.file, line=node.line if node is not None else None,
@@ -107,7 +110,8 @@ class Case:
             # predefinition: variable commands only, before <definition>
             interp_pre = Interpreter(None, self.vars, self.file,
                                      {"fluidcount": 9, "boundcount": 241},
-                                     {"bound": 1, "fluid": 1}, {}, self.casedir)
+                                     {"bound": 1, "fluid": 1}, {}, self.casedir,
+                                     warn=self.warn)
             for c in pre.children:
                 if c.tag not in ("newvar", "newvarcte", "setvar", "newvarstr",
                                  "newvarstrcte", "delvar", "printf"):
@@ -133,16 +137,14 @@ class Case:
         self.canvas = Canvas(self.lattice_origin, self.pmax, self.dp, self.dim)
         mkconfig = casedef.find("mkconfig")
         if mkconfig is not None:
-            for k in mkconfig.attrib:
-                if k not in ("boundcount", "fluidcount", "comment") and not k.startswith("_"):
-                    raise self.err(mkconfig, f"unknown attribute '{k}' of <mkconfig>",
-                                   closest_name(k, ["boundcount", "fluidcount"]))
+            warn_unused_attributes(self.file, mkconfig, {"boundcount", "fluidcount",
+                                                          "comment"}, self.warn)
         self.fluidcount = int(self.val(mkconfig, "fluidcount", 9) or 9)
         self.boundcount = int(self.val(mkconfig, "boundcount", 241) or 241)
         self.interp = Interpreter(self.canvas, self.vars, self.file,
                                   {"fluidcount": self.fluidcount,
                                    "boundcount": self.boundcount},
-                                  self.lattice, lists, self.casedir)
+                                  self.lattice, lists, self.casedir, warn=self.warn)
         def has_shapeout(n):
             return n.tag == "shapeout" or any(has_shapeout(c) for c in n.children)
         self.interp.keep_shapes = has_shapeout(commands)
@@ -161,10 +163,14 @@ class Case:
         allowed = {"lattice": {"bound", "fluid"}, "gravity": {"x", "y", "z"}}
         for c in cd.children:
             ok = allowed.get(c.tag, {"value", "auto"}) | {"comment", "units_comment"}
-            for k in c.attrib:
-                if k not in ok and not k.startswith("_") and k.rstrip("0123456789") not in ok:
-                    raise self.err(c, f"unknown attribute '{k}' of <{c.tag}>",
-                                   closest_name(k, ok))
+            warn_unused_attributes(self.file, c, ok, self.warn)
+            # GenCase reads these attributes without a default (hswl and speedsystem
+            # need a value even with auto="true"); <rhopgradient> (v5.4) it does not read
+            needed = ("x", "y", "z") if c.tag == "gravity" else () \
+                if c.tag in ("lattice", "rhopgradient") else ("value",)
+            for k in needed:
+                if k not in c.attrib:
+                    raise missing_attribute(self.file, c, k)
         g = cd.find("gravity")
         self.gravity = np.array([self.val(g, k, 0.0) for k in "xyz"]) if g is not None \
             else np.array([0.0, 0.0, -9.81])
@@ -212,9 +218,8 @@ class Case:
         pts = {}
         for tag in ("pointmin", "pointmax"):
             n = self.need(d, tag)
-            for k in n.attrib:
-                if k not in ("x", "y", "z", "comment", "units_comment") and not k.startswith("_"):
-                    raise self.err(n, f"unknown attribute '{k}' of <{tag}>", "x, y, z")
+            warn_unused_attributes(self.file, n, {"x", "y", "z", "comment", "units_comment"},
+                                   self.warn)
             pts[tag] = np.array([self.val(n, k, 0.0) for k in "xyz"])
         self.pmin, self.pmax = pts["pointmin"], pts["pointmax"]
         self.lattice_origin = self.pmin.copy()
@@ -258,11 +263,13 @@ class Case:
                 if f.tag != "floating":
                     raise self.err(f, f"unknown element <{f.tag}> in <floatings>",
                                    "did you mean 'floating'?")
-                mk = self.val(f, "mkbound")
-                if mk is None:
-                    raise self.err(f, "<floating> has no mkbound", 'mkbound="N"')
-                # mkbound may be a range "10-12"
-                self.floating_mkbound[int(mk)] = f
+                if "mkbound" not in f.attrib:
+                    raise missing_attribute(self.file, f, "mkbound")
+                # a list or range ("51-68", "3,5") makes one body per mk, each with the
+                # properties given (GenCase: one <floating> block per mk in its output)
+                text = self.vars.substitute(f.attrib["mkbound"], self.file, f.line)
+                for mk in int_list(text, self.file, f, "mkbound"):
+                    self.floating_mkbound[mk] = f
 
     # ------------------------------------------------------------------ particles
     def code_type(self, code):
@@ -286,7 +293,7 @@ class Case:
         shape = codes.shape
         flat = codes.ravel()
         counts = np.bincount(flat, minlength=1)
-        present = [int(c) for c in np.flatnonzero(counts) if c > 0]
+        present = [int(c) for c in np.flatnonzero(counts) if 0 < c < FREE_COVERED]
         free = {}
         for pts, code in self.interp.free_points:
             if len(pts):
@@ -426,10 +433,11 @@ class Case:
         ex = self.root.find("execution")
         sp = ex.find("special") if ex is not None else None
         has_inout = sp is not None and sp.find("inout") is not None
-        if not self.depth.size and not self.allow_no_fluid and not has_inout:
-            raise InputError("the case produces no fluid particle", file=self.file,
-                             valid="draw fluid with <setmkfluid> and a shape or a fill "
-                             "inside the <definition> domain")
+        if not self.depth.size and not has_inout:
+            # GenCase builds such a case (floating bodies or walls only) with a warning
+            self.warn(f"{self.file}: the case produces no fluid particle (GenCase builds it "
+                      "too; draw fluid with <setmkfluid> and a shape or a fill inside the "
+                      "<definition> domain to simulate a flow)")
 
 
     def _column_depth(self, g, col_idx, flat):
@@ -750,6 +758,7 @@ class Case:
             node = XmlNode(tag="floating", attrib=dict(f.attrib), children=f.children,
                            text=f.text, line=f.line)
             node.attrib.update({
+                "mkbound": str(mkb),
                 "computed_massbody": format_number(mass),
                 "computed_masspart": format_number(mp),
                 "computed_count": str(n),
@@ -785,7 +794,15 @@ class Case:
                     lines[key] = p.line
         self.given_parameters = dict(given)
         self.parameter_lines = dict(lines)
-        return sph_params.resolve(given, self.file, lines), sim
+        # GenCase copies every execution parameter into the case: a key the registry does
+        # not know is copied as written, and the solver decides whether it can run it
+        unknown = {k: v for k, v in given.items() if k not in sph_params.PARAMETERS}
+        for k in unknown:
+            self.warn(f"{self.file}:{lines[k]}: parameter key '{k}' is not known to FlumeSPH "
+                      f"({closest_name(k, sph_params.PARAMETERS)}); copied into the case as "
+                      "given, the solver refuses a case with a parameter it cannot honour")
+        known = {k: v for k, v in given.items() if k not in unknown}
+        return {**sph_params.resolve(known, self.file, lines), **unknown}, sim
 
     PERIODIC_INC = ("XPeriodicIncY", "XPeriodicIncZ", "YPeriodicIncX", "YPeriodicIncZ",
                     "ZPeriodicIncX", "ZPeriodicIncY")
@@ -886,9 +903,8 @@ class Case:
         fl = casedef.find("floatings")
         if fl is not None:
             t = self.resolve_tree(fl)
-            t.children = [self.resolve_tree(self.floating_nodes[int(self.val(f, "mkbound"))][0])
-                          if int(self.val(f, "mkbound")) in self.floating_nodes else f
-                          for f in fl.children]
+            t.children = [self.resolve_tree(self.floating_nodes[mk][0])
+                          for mk in sorted(self.floating_nodes)]
             blocks["floatings"] = t
         particles = {"pos": self.pos, "vel": self.vel, "rho": self.rho, "idp": self.idp,
                      "mk": self.mk, "type": self.type}

@@ -28,9 +28,6 @@ def build_parser():
     parser.add_argument("--dp", type=float, help="particle spacing overriding <definition dp>")
     parser.add_argument("--vtk", action="store_true", help="also write NAME.vtk of the particles")
     parser.add_argument("--save", metavar="WHAT", help=argparse_suppress())
-    parser.add_argument("--allow-no-fluid", action="store_true",
-                        help="accept a case without fluid particles (GenCase does; the "
-                        "solver cannot run it), e.g. boundary-only test cases")
     return parser
 
 
@@ -44,10 +41,10 @@ def default_name(path):
     return stem[:-4] if stem.endswith("_Def") else stem
 
 
-def generate(path, dp=None, allow_no_fluid=False):
+def generate(path, dp=None):
     """Parse and run a case; returns the Case object (raises InputError on bad input)."""
     root = parse_file(path)
-    case = Case(root, path, dp_override=dp, allow_no_fluid=allow_no_fluid)
+    case = Case(root, path, dp_override=dp)
     case.run()
     return case
 
@@ -59,14 +56,17 @@ def _main(args):
     path = args.case
     if not os.path.exists(path) and os.path.exists(path + ".xml"):
         path = path + ".xml"          # GenCase's form: GenCase Case_Def out/Case
-    case = generate(path, args.dp, args.allow_no_fluid)
+    case = generate(path, args.dp)
     name = args.name or default_name(path)
     with open(path, "rb") as f:
         sha = hashlib.sha256(f.read()).hexdigest()
     data = case.case_data(name, os.path.abspath(path), sha)
+    for message in case.warnings:
+        print(f"gencase: warning: {message}", file=sys.stderr)
     summary = case.summary()
     summary.update({"name": name, "source_xml": os.path.abspath(path), "source_sha256": sha,
                     "constants": data.constants, "dp": case.dp, "dim": case.dim,
+                    "warnings": list(case.warnings),
                     "seconds": round(time.perf_counter() - t0, 3)})
     files = write_all(args.outdir, name, data, case.resolve_tree(case.root), summary, args.vtk,
                       case.interp.shape_files)

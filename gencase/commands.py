@@ -15,19 +15,32 @@ import numpy as np
 
 from sphsolver.errors import InputError, closest_name
 
-from . import meshes, shapes
-from .grid import flood
+from . import extrude, meshes, shapes
+from .grid import FREE_COVERED, flood
 
 COMMON_ATTRS = {"comment", "units_comment", "if"}
 XYZ_TAGS = {"point", "size", "endpoint", "move", "scale", "extrude", "drawscale", "drawmove",
             "direction", "setlinebegin", "drawlineto", "drawpoint"}
 
 
-class Ctx:
-    """Where a command came from (for messages)."""
+def warn_unused_attributes(file, node, allowed, warn):
+    """GenCase ignores the attributes it does not read (``name`` on <setmkfluid>, ``cmt`` on
+    <drawbox>, ``mask`` on <drawsphere>): each one is named in a warning, nothing more.
+    '_name' and 'name0' (a disabled copy of an attribute) are GenCase's ways of switching an
+    attribute off: silently ignored."""
+    for k in node.attrib:
+        if k.startswith("_") or k in allowed or k.rstrip("0123456789") in allowed:
+            continue
+        warn(f"{file}:{node.line}: attribute '{k}' of <{node.tag}> is not used (GenCase "
+             f"ignores it; {closest_name(k, allowed)})")
 
-    def __init__(self, file):
-        self.file = file
+
+def missing_attribute(file, node, key):
+    """The error for an attribute GenCase requires; names a misspelt copy of it if given."""
+    near = [k for k in node.attrib if closest_name(k, [key]).startswith("did you mean")]
+    given = f" (the attribute '{near[0]}' given is not '{key}')" if near else ""
+    return InputError(f"<{node.tag}> needs the attribute '{key}'{given}", file=file,
+                      line=node.line, valid=f'write <{node.tag} {key}="..." />')
 
 
 class Interpreter:
@@ -70,8 +83,7 @@ class Interpreter:
         if key in node.attrib:
             return self.vars.substitute(node.attrib[key], self.file, node.line)
         if required:
-            raise self.err(node, f"<{node.tag}> needs the attribute '{key}'",
-                           f'write <{node.tag} {key}="..." />')
+            raise missing_attribute(self.file, node, key)
         return default
 
     def num(self, node, key, default=None, required=False):
@@ -96,14 +108,7 @@ class Interpreter:
         raise self.err(node, f"<{node.tag} {key}='{v}'>: not a boolean", "true or false")
 
     def check_attrs(self, node, allowed):
-        for k in node.attrib:
-            # '_name' and 'name0' (a disabled copy of an attribute) are GenCase's ways of
-            # switching an attribute off; GenCase ignores them
-            if k in COMMON_ATTRS or k.startswith("_") or k in allowed \
-                    or k.rstrip("0123456789") in allowed:
-                continue
-            raise self.err(node, f"unknown attribute '{k}' of <{node.tag}>",
-                           closest_name(k, set(allowed) | COMMON_ATTRS))
+        warn_unused_attributes(self.file, node, set(allowed) | COMMON_ATTRS, self.warn)
 
     def check_children(self, node, allowed):
         for c in node.children:
@@ -213,7 +218,8 @@ class Interpreter:
             raise self.err(node, f"<{node.tag}> in free draw mode (<setfrdrawmode "
                            "auto=\"true\">) is not supported by this gencase",
                            "free draw mode supports drawbox, drawsphere, drawcylinder, "
-                           "drawpoint, drawpoints; switch it off before this command")
+                           "drawpoint, drawpoints, drawextrude; switch it off before this "
+                           "command")
         h(self, node)
 
 
@@ -229,13 +235,15 @@ NOT_BUILT_WHY = {
                   "(as in the template) is not documented",
     "setpattern": "how a <patterns> string maps onto the lattice (cell order, anchor) is not "
                   "documented",
-    "setdpctes": "GenCase's default widths (cteline, ctesphere, ...) and how they map onto "
-                 "the node rules found by the probes are not known",
+    "setdpctes": "its constants change which nodes lines, triangles, spheres and cylinders "
+                 "take (cteline=\"1\": a line takes the nodes within about 1 dp of it, 102 "
+                 "instead of 40 on a 32 dp line); the rule of each constant is not "
+                 "reproduced",
     "dpctessave": "goes with setdpctes", "dpctesload": "goes with setdpctes",
     "dpctesreset": "goes with setdpctes",
     "clipdomain": _CLIP, "clipplane": _CLIP, "clipbox": _CLIP,
 }
-FREE_OK = {"drawbox", "drawsphere", "drawcylinder", "drawpoint", "drawpoints"}
+FREE_OK = {"drawbox", "drawsphere", "drawcylinder", "drawpoint", "drawpoints", "drawextrude"}
 # GenCase turns by -ang about the axis (right-hand rule reversed), 28_transforms
 ROT_SIGN = -1.0
 
@@ -459,6 +467,8 @@ def h_drawbox(self, node):
     self.check_attrs(node, {"objname"})
     self.check_children(node, {"boxfill", "point", "size", "endpoint", "layers"})
     bf = node.find("boxfill")
+    if bf is not None:
+        self.check_attrs(bf, set())
     text = bf.text if bf is not None else "solid"
     try:
         faces = shapes.parse_boxfill(text, None)
@@ -1008,51 +1018,50 @@ def h_drawextrude(self, node):
     if ex is None:
         raise self.err(node, "<drawextrude> needs <extrude x= y= z= />", "the extrusion vector")
     v = self.transform(self.xyz(ex))[0] - self.transform(np.zeros(3))[0]
+    if "closed" not in node.attrib:           # GenCase reads it without a default
+        raise missing_attribute(self.file, node, "closed")
     closed = self.boolean(node, "closed", False)
     layers = self.layers(node) or [0.0]
     dp = self.canvas.dp
+    if self.freedraw:
+        if self.canvas.dim == 2:
+            raise self.err(node, "<drawextrude> in free draw mode in a 2-D case is not "
+                           "supported by this gencase (GenCase's spacing of its particles "
+                           "along the section there is not the 3-D rule)",
+                           "draw it on the lattice (<setfrdrawmode auto=\"false\">)")
+        if layers != [0.0]:
+            raise self.err(node.find("layers"), "<layers> of <drawextrude> in free draw mode "
+                           "is not supported by this gencase (GenCase draws the offset "
+                           "layers as trapezoids and stops on sharp ones: \"Quad is a "
+                           "rhomboid too sharp for FreeDrawMode\")",
+                           "draw the layers on the lattice (<setfrdrawmode auto=\"false\">)")
+        P, every = extrude.free_points(p, v, closed, dp)
+        _erase_near_free(self, every, 0)
+        _erase_near_free(self, P, FREE_COVERED)
+        return _add_free(self, P)
     vn = v / np.linalg.norm(v)
     tris = []
     for L in layers:
-        q = _offset_polyline(p, vn, L * dp, closed)
-        segs = list(zip(q[:-1], q[1:])) + ([(q[-1], q[0])] if closed else [])
-        for a, b in segs:
-            tris += [np.array([a, b, b + v]), np.array([a, b + v, a + v])]
+        tris += extrude.surface_triangles(extrude.offset_polyline(p, vn, L * dp, closed), v,
+                                          closed)
     _surface(self, tris)
 
 
-def _offset_polyline(p, vn, dist, closed):
-    """The polyline p offset by dist along its in-plane normals (cross(edge, vn)), with
-    mitred corners (21_extrude: the layers of an extrusion meet at the corners)."""
-    p = np.asarray(p, dtype=np.float64)
-    if dist == 0:
-        return p
-    n = len(p)
-    segs = [(i, (i + 1) % n) for i in range(n if closed else n - 1)]
-    normals = []
-    for i, j in segs:
-        e = p[j] - p[i]
-        nr = np.cross(e, vn)
-        nn = np.linalg.norm(nr)
-        normals.append(nr / nn if nn > 0 else np.zeros(3))
-    out = []
-    for k in range(n):
-        inc = [s for s, (i, j) in enumerate(segs) if j == k]
-        outg = [s for s, (i, j) in enumerate(segs) if i == k]
-        ns = [normals[s] for s in inc + outg]
-        if len(ns) == 1:
-            out.append(p[k] + dist * ns[0])
-            continue
-        a, b = ns[0], ns[1]
-        m = a + b
-        mm = np.linalg.norm(m)
-        if mm < 1e-12:
-            out.append(p[k] + dist * a)
-            continue
-        m = m / mm
-        cosang = float(m @ a)
-        out.append(p[k] + dist * m / max(cosang, 1e-6))
-    return np.array(out)
+def _erase_near_free(self, P, code):
+    """Sets the lattice nodes closer than extrude.FREE_MIN_DIST*dp to the free particles P
+    to code: 0 (void) for every point drawn, then grid.FREE_COVERED for the points kept,
+    whose nodes have no particle of their own but end the fluid column under them as a
+    lid (64_extrude_freedraw)."""
+    if not self.drawpoints or self.kind == "void" or len(P) == 0:
+        return
+    for g in self.canvas.all_grids() or self.grids():
+        base = np.floor((P - g.origin) / g.dp - extrude.FREE_MIN_DIST).astype(np.int64)
+        r2 = (extrude.FREE_MIN_DIST * g.dp) ** 2
+        for off in np.ndindex(3, 3, 3):
+            k = base + np.array(off)
+            hit = (((g.pos(k) - P) ** 2).sum(1) < r2) & np.all((k >= 0) & (k < g.n), axis=1)
+            k = k[hit]
+            g.codes[k[:, 0], k[:, 1], k[:, 2]] = code
 
 
 def h_drawfilestl(self, node):
@@ -1067,21 +1076,25 @@ def h_drawfilevtk(self, node):
     _drawmesh(self, node, "vtk")
 
 
-def _int_list(self, node, key):
-    """'0-3' / '4,8,6,9' / '40-42,49': the integers of a list of numbers and ranges."""
-    text = str(self.attr(node, key, "")).replace(" ", "")
+def int_list(text, file, node, key):
+    """'0-3' / '4,8,6,9' / '40-42,49': the integers of a list of numbers and ranges (GenCase's
+    form of an mk list, e.g. <floating mkbound="51-68">), in the order written."""
+    text = str(text).replace(" ", "")
     out = []
     for tok in text.split(","):
-        tok = tok.strip()
         if not tok:
             continue
         a, dash, b = tok.partition("-")
         if not a.isdigit() or (dash and (not b.isdigit() or int(b) < int(a))):
-            raise self.err(node, f"<{node.tag} {key}='{text}'>: '{tok}' is not a number or "
-                           "a range", "non-negative numbers and ranges joined by commas, "
-                           "e.g. \"0-3,7\"")
+            raise InputError(f"<{node.tag} {key}='{text}'>: '{tok}' is not a number or a "
+                             "range", file=file, line=node.line, valid="non-negative numbers "
+                             "and ranges joined by commas, e.g. \"0-3,7\"")
         out += list(range(int(a), int(b) + 1)) if b else [int(a)]
     return out
+
+
+def _int_list(self, node, key):
+    return int_list(self.attr(node, key, ""), self.file, node, key)
 
 
 def h_drawfilevtm(self, node):
@@ -1360,6 +1373,8 @@ def shapes_rot(axis, ang):
 # --------------------------------------------------------------- fills
 def _modefill(self, node):
     c = node.find("modefill")
+    if c is not None:
+        self.check_attrs(c, set())
     text = c.text if c is not None else "void"
     kinds = set()
     for tok in text.replace(" ", "").lower().split("|"):
@@ -1379,7 +1394,7 @@ def _allowed(self, codes, kinds):
     if "fluid" in kinds:
         m |= (codes >= 1) & (codes <= fc)
     if "bound" in kinds:
-        m |= codes > fc
+        m |= (codes > fc) & (codes != FREE_COVERED)
     return m
 
 

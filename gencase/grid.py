@@ -13,6 +13,9 @@ from __future__ import annotations
 import numpy as np
 
 SNAP_EPS = 1e-6      # in units of dp: "halves round up" robust to binary rounding
+# the code of a node taken by a particle drawn off the lattice (free draw mode): no particle
+# of its own, but not void (it ends a hydrostatic column as a lid, fills do not enter it)
+FREE_COVERED = np.iinfo(np.uint16).max
 
 
 class Grid:

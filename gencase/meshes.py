@@ -1,5 +1,6 @@
-"""Reading triangle meshes (STL binary/ASCII, PLY, VTK legacy/.vtu through meshio, VTK
-PolyData .vtp and multiblock .vtm through VTK) for drawfilestl/ply/vtk/vtm."""
+"""Reading triangle meshes (STL binary/ASCII, PLY and VTK unstructured grids through meshio,
+VTK PolyData, legacy .vtk and XML .vtp, and multiblock .vtm through VTK) for
+drawfilestl/ply/vtk/vtm."""
 
 from __future__ import annotations
 
@@ -29,20 +30,28 @@ def _read_stl(path):
     return v.reshape(-1, 3, 3)
 
 
-def _read_vtp(path):
-    """Triangles of the polygons and triangle strips of a VTK XML PolyData file (.vtp),
-    read with VTK (a dependency; imported only here): polygons fan-triangulated as meshio's
-    polygons are, strips as their n - 2 triangles."""
+def _read_polydata(path):
+    """Triangles of the polygons and triangle strips of a VTK PolyData file, XML (.vtp) or
+    legacy (.vtk, ASCII or binary, as GenCase's own shape files and the DualSPHysics
+    examples' hulls are), read with VTK (a dependency; imported only here): polygons
+    fan-triangulated as meshio's polygons are, strips as their n - 2 triangles."""
     from vtkmodules.util.numpy_support import vtk_to_numpy
     from vtkmodules.vtkCommonCore import vtkObject
-    from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
-    vtkObject.GlobalWarningDisplayOff()     # a bad file is reported by the check below
-    r = vtkXMLPolyDataReader()
+    vtkObject.GlobalWarningDisplayOff()     # a bad file is reported by the checks below
+    if path.lower().endswith(".vtp"):
+        from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+        r = vtkXMLPolyDataReader()
+    else:
+        from vtkmodules.vtkIOLegacy import vtkPolyDataReader
+        r = vtkPolyDataReader()
+        r.SetFileName(path)
+        if not r.IsFilePolyData():
+            raise ValueError("not a VTK PolyData file")
     r.SetFileName(path)
     r.Update()
     pd = r.GetOutput()
     if pd is None or pd.GetPoints() is None:
-        raise ValueError("not a VTK XML PolyData file (or no points)")
+        raise ValueError("not a VTK PolyData file (or no points)")
     pts = vtk_to_numpy(pd.GetPoints().GetData()).astype(np.float64)[:, :3]
     idx = []
     for arr, strip in ((pd.GetPolys(), False), (pd.GetStrips(), True)):
@@ -59,6 +68,12 @@ def _read_vtp(path):
     if not idx:
         raise ValueError("no polygons in the PolyData")
     return pts[np.array(idx)]
+
+
+def _is_legacy_polydata(path):
+    with open(path, "rb") as f:
+        head = f.read(1024)
+    return head.startswith(b"# vtk DataFile") and b"POLYDATA" in head
 
 
 def read_vtm(path, file=None, line=None):
@@ -100,8 +115,8 @@ def read_triangles(path, file=None, line=None):
     try:
         if path.lower().endswith(".stl"):
             tris = _read_stl(path)
-        elif path.lower().endswith(".vtp"):
-            tris = _read_vtp(path)
+        elif path.lower().endswith(".vtp") or _is_legacy_polydata(path):
+            tris = _read_polydata(path)
         else:
             import meshio
             m = meshio.read(path)

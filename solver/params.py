@@ -2,8 +2,9 @@
 
 Each entry: XML key, type, default (DualSPHysics's), unit, allowed values, meaning and the
 command-line options that override it.  gencase validates a case's parameters against it
-(an unknown key is an error naming the closest known key), the solver logs the values it
-runs with, ``sphsolver --list-parameters`` prints it and ``docs/parameters.md`` is made from
+(a key it does not know is copied into the case with a warning naming the closest known
+key, as GenCase copies every key; the solver refuses such a case, exit 2, since what the
+key changes cannot be honoured), the solver logs the values it runs with, ``sphsolver --list-parameters`` prints it and ``docs/parameters.md`` is made from
 it.  Source: ``reference/dualsphysics/xml_format/_FmtXML__Parameters.xml`` (v5.4.353) and
 the keys used by the v5.0-v5.4 examples.
 """

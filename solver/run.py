@@ -78,7 +78,7 @@ import warp as wp
 from . import __version__, params
 from .command_line import Progress
 from .division import Divider
-from .errors import InputError, RunFailure
+from .errors import InputError, RunFailure, closest_name
 from .integrators import (dt_variable, finish_step, make_symplectic_cor, make_verlet,
                           symplectic_pre, verlet_count)
 from .interaction import copy_tau, fold_fmax, make_interaction, pack_kernel
@@ -119,9 +119,18 @@ EXIT_SIGNALS = {signal.SIGINT: 130, signal.SIGTERM: 143}
 def resolved_parameters(case, overrides: dict) -> dict:
     """Registry defaults <- case parameters <- command-line overrides (already parsed)."""
     values = params.defaults()
+    unknown = sorted(k for k in (case.parameters or {}) if k not in params.PARAMETERS)
+    if unknown:
+        # gencase copies every key of the XML (as GenCase does); what a key unknown here
+        # changes in DualSPHysics cannot be honoured, so the run is refused, not guessed
+        raise InputError(f"the case sets the execution parameter(s) {', '.join(unknown)}, "
+                         "unknown to this solver (" + closest_name(unknown[0], params.PARAMETERS)
+                         + "): what they change cannot be honoured",
+                         file=case.constants.get("source_xml") if case.constants else None,
+                         valid="remove them from <execution><parameters> (or switch them off "
+                         "as key=\"#...\"), or run the case with DualSPHysics")
     for k, v in (case.parameters or {}).items():
-        if k in params.PARAMETERS:
-            values[k] = params.PARAMETERS[k].parse(v) if isinstance(v, str) else v
+        values[k] = params.PARAMETERS[k].parse(v) if isinstance(v, str) else v
     values.update(overrides)
     if values.get("DeltaSPH", 0) > 0 and "DensityDT" not in (case.parameters or {}) \
             and "DensityDT" not in overrides:

@@ -69,11 +69,22 @@ def test_unknown_command_names_closest(tmp_path, capsys):
                "did you mean 'drawbox'")
 
 
-def test_unknown_attribute(tmp_path, capsys):
+def test_misspelt_required_attribute(tmp_path, capsys):
+    # GenCase ignores 'radiuss' and stops: "Attribute 'radius' is missing"
     text = BASE.replace("@EXTRA@", '<drawsphere radiuss="0.1"><point x="0" y="0" z="0" />'
                         '</drawsphere>')
     code, err, out, xml = run_case(tmp_path, text, capsys)
-    assert_bad(code, err, out, xml, "unknown attribute 'radiuss'", "did you mean 'radius'")
+    assert_bad(code, err, out, xml, "<drawsphere> needs the attribute 'radius'",
+               "'radiuss' given")
+
+
+def test_unused_attribute_is_a_warning(tmp_path, capsys):
+    line_text = '<drawsphere radius="0.1" mask="1"><point x="0" y="0" z="0" /></drawsphere>'
+    text = BASE.replace("@EXTRA@", line_text)
+    code, err, out, xml = run_case(tmp_path, text, capsys)
+    assert code == 0, err
+    line = next(i for i, t in enumerate(text.splitlines(), 1) if line_text in t)
+    assert f"warning: {xml}:{line}: attribute 'mask' of <drawsphere> is not used" in err
 
 
 def test_value_of_wrong_type(tmp_path, capsys):
@@ -109,16 +120,21 @@ def test_fill_seed_outside_domain(tmp_path, capsys):
     assert_bad(code, err, out, xml, "seed point", "outside")
 
 
-def test_no_fluid(tmp_path, capsys):
+def test_no_fluid_is_built_with_a_warning(tmp_path, capsys):
     text = BASE.replace('<setmkfluid mk="0" />', '<setmkbound mk="0" />').replace("@EXTRA@", "")
     code, err, out, xml = run_case(tmp_path, text, capsys)
-    assert_bad(code, err, out, xml, "no fluid")
+    assert code == 0, err
+    assert f"warning: {xml}: the case produces no fluid particle" in err
+    assert "Bad.h5" in os.listdir(out)
 
 
-def test_unknown_parameter(tmp_path, capsys):
+def test_unknown_parameter_is_copied_with_a_warning(tmp_path, capsys):
+    from sphsolver.io import read_case
     text = BASE.replace('key="TimeMax"', 'key="TimeMaxx"').replace("@EXTRA@", "")
     code, err, out, xml = run_case(tmp_path, text, capsys)
-    assert_bad(code, err, out, xml, "TimeMaxx", "did you mean 'TimeMax'")
+    assert code == 0, err
+    assert "parameter key 'TimeMaxx' is not known" in err and "did you mean 'TimeMax'" in err
+    assert read_case(out / "Bad.h5").parameters["TimeMaxx"] == "1"
 
 
 def test_bad_parameter_value(tmp_path, capsys):
@@ -152,10 +168,11 @@ def test_missing_case_file(tmp_path, capsys):
     assert not (tmp_path / "out").exists()
 
 
-def test_unknown_constant_attribute(tmp_path, capsys):
+def test_misspelt_constant_attribute(tmp_path, capsys):
+    # GenCase: "Attribute 'value' is missing" (it reads value without a default)
     text = BASE.replace('<rhop0 value="1000" />', '<rhop0 valeu="1000" />').replace("@EXTRA@", "")
     code, err, out, xml = run_case(tmp_path, text, capsys)
-    assert_bad(code, err, out, xml, "unknown attribute 'valeu' of <rhop0>", "did you mean 'value'")
+    assert_bad(code, err, out, xml, "<rhop0> needs the attribute 'value'", "'valeu' given")
 
 
 def test_unknown_constant_element(tmp_path, capsys):
@@ -181,3 +198,30 @@ def test_drawtriangles_index_out_of_range(tmp_path, capsys):
     line = text.splitlines().index(next(ln for ln in text.splitlines()
                                         if "<drawtriangles>" in ln)) + 1
     assert f"{xml}:{line}" in err
+
+
+EXTRUDE = ('<drawextrude @CLOSED@><point x="0.1" y="0.1" z="0.1" /><point x="0.3" y="0.1" '
+           'z="0.1" /><extrude x="0" y="0.2" z="0" />@LAYERS@</drawextrude>')
+
+
+def test_drawextrude_needs_closed(tmp_path, capsys):
+    # GenCase: "Attribute 'closed' is missing"
+    text = BASE.replace("@EXTRA@", EXTRUDE.replace("@CLOSED@", "").replace("@LAYERS@", ""))
+    code, err, out, xml = run_case(tmp_path, text, capsys)
+    assert_bad(code, err, out, xml, "<drawextrude> needs the attribute 'closed'")
+
+
+def test_free_drawn_extrude_with_layers_is_refused(tmp_path, capsys):
+    shape = EXTRUDE.replace("@CLOSED@", 'closed="false"').replace("@LAYERS@",
+                                                                   '<layers vdp="0,1" />')
+    text = BASE.replace("@EXTRA@", '<setfrdrawmode auto="true" />' + shape)
+    code, err, out, xml = run_case(tmp_path, text, capsys)
+    assert_bad(code, err, out, xml, "<layers> of <drawextrude> in free draw mode")
+
+
+def test_free_drawn_extrude_in_2d_is_refused(tmp_path, capsys):
+    shape = EXTRUDE.replace("@CLOSED@", 'closed="false"').replace("@LAYERS@", "")
+    text = BASE.replace("@EXTRA@", '<setfrdrawmode auto="true" />' + shape) \
+        .replace('<pointmax x="1.0" y="1.0" z="1.0" />', '<pointmax x="1.0" y="-0.1" z="1.0" />')
+    code, err, out, xml = run_case(tmp_path, text, capsys)
+    assert_bad(code, err, out, xml, "free draw mode in a 2-D case")

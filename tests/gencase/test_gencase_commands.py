@@ -20,7 +20,7 @@ BOX = ('<drawbox><boxfill>solid</boxfill><point x="{x}" y="0" z="0" />'
 def run(tmp_path, body, name="c"):
     path = tmp_path / f"{name}.xml"
     path.write_text(HEAD + body + TAIL)
-    case = generate(str(path), allow_no_fluid=True)
+    case = generate(str(path))
     order = np.lexsort(case.pos.T)
     return case.pos[order], case.mk[order]
 

@@ -23,7 +23,7 @@ IDP_DIFFERENT = {"45_freedrawmode"}
 
 
 def test_all_probes_present():
-    assert len(PROBES) == 46
+    assert len(PROBES) == 51
 
 
 PARAMS = [pytest.param(p, marks=pytest.mark.xfail(
@@ -37,8 +37,6 @@ def test_probe(probe, tmp_path, checker):
     with open(os.path.join(pdir, "expected.json")) as f:
         exp = json.load(f)
     args = [os.path.join(pdir, "case.xml"), str(tmp_path), "--name", "case", "--quiet"]
-    if exp["counts"]["fluid"] == 0:
-        args.append("--allow-no-fluid")
     assert main(args) == 0
     ours = checker.read_ours(str(tmp_path / "case.h5"))
     lines = []
@@ -53,8 +51,7 @@ def test_printed_constants(probe, tmp_path):
     pdir = os.path.join(CONFORMANCE, probe)
     with open(os.path.join(pdir, "expected.json")) as f:
         exp = json.load(f)
-    args = [os.path.join(pdir, "case.xml"), str(tmp_path), "--name", "case", "--quiet",
-            "--allow-no-fluid"]
+    args = [os.path.join(pdir, "case.xml"), str(tmp_path), "--name", "case", "--quiet"]
     assert main(args) == 0
     with open(tmp_path / "case.json") as f:
         summary = json.load(f)
@@ -66,3 +63,29 @@ def test_printed_constants(probe, tmp_path):
         assert ours[key]["how"] == e["how"], key
         assert abs(ours[key]["value"] - e["value"]) <= 5e-6 * max(abs(e["value"]), 1e-3), \
             (key, ours[key]["value"], e["value"])
+
+
+FLOATING_PROBES = [p for p in PROBES if '"floating": {' in open(
+    os.path.join(CONFORMANCE, p, "expected.json")).read()]
+
+
+@pytest.mark.parametrize("probe", FLOATING_PROBES)
+def test_floating_bodies(probe, tmp_path):
+    """Mass, centre and inertia of every floating body as GenCase wrote them (one body per
+    mk, also for an mkbound list or range: 61_mk_lists).  GenCase's <masspart> is the mass
+    of a boundary particle (rhop0 dp^3), not massbody/count: not compared."""
+    import numpy as np
+    pdir = os.path.join(CONFORMANCE, probe)
+    with open(os.path.join(pdir, "expected.json")) as f:
+        exp = {b["mkbound"]: b["floating"] for b in json.load(f)["blocks"] if "floating" in b}
+    assert main([os.path.join(pdir, "case.xml"), str(tmp_path), "--name", "case",
+                 "--quiet"]) == 0
+    with open(tmp_path / "case.json") as f:
+        ours = {b["mkbound"]: b for b in json.load(f)["floatings"]}
+    assert sorted(ours) == sorted(exp)
+    for mkb, e in exp.items():
+        o = ours[mkb]
+        assert abs(o["massbody"] - e["massbody"]) <= 1e-6 * e["massbody"], mkb
+        assert np.allclose(o["center"], e["center"], rtol=0, atol=1e-9), mkb
+        scale = np.abs(e["inertia"]).max()
+        assert np.allclose(o["inertia"], e["inertia"], rtol=0, atol=6e-6 * scale), mkb   # GenCase prints 6 digits

@@ -147,7 +147,7 @@ def test_bad_onlysurfaces(files, capsys, only, needle):
     xml.write_text(HEAD + f'<setmkbound mk="0" /><drawfilevtm file="S.vtm">{only}'
                    "</drawfilevtm>" + TAIL)
     out = files / "out"
-    code = main([str(xml), str(out), "--quiet", "--allow-no-fluid"])
+    code = main([str(xml), str(out), "--quiet"])
     assert_bad(code, capsys.readouterr().err, out, str(xml), needle)
 
 
@@ -155,5 +155,5 @@ def test_missing_vtm(tmp_path, capsys):
     xml = tmp_path / "Bad_Def.xml"
     xml.write_text(HEAD + '<drawfilevtm file="None.vtm" />' + TAIL)
     out = tmp_path / "out"
-    code = main([str(xml), str(out), "--quiet", "--allow-no-fluid"])
+    code = main([str(xml), str(out), "--quiet"])
     assert_bad(code, capsys.readouterr().err, out, str(xml), "None.vtm", "not found")

@@ -1,5 +1,7 @@
 """<fillprism>: a flood fill (as <fillbox>) limited to a prism of 2n points."""
 
+import json
+
 import numpy as np
 import pytest
 
@@ -70,7 +72,9 @@ def test_seed_outside_the_prism_fills_nothing(tmp_path, capsys):
     p.write_text(CASE.replace("@FILL@", text_fill).replace("@Y0@", "-0.2")
                  .replace("@Y1@", "1.4").replace("@YS@", "1.2"))
     code = main([str(p), str(tmp_path / "out"), "--quiet"])
-    assert code == 2 and "no fluid" in capsys.readouterr().err
+    assert code == 0 and "no fluid" in capsys.readouterr().err
+    summary = json.loads((tmp_path / "out" / "P.json").read_text())
+    assert summary["counts"]["fluid"] == 0
 
 
 def test_two_d_prism_section(tmp_path):

@@ -103,7 +103,7 @@ def test_vtk_and_ply_meshes_give_the_stl_particles(tmp_path):
         xml = text.replace('drawfilestl file="octahedron.stl"', f'{tag} file="octahedron.{ext}"')
         xml = xml.replace("</drawfilestl>", f"</{tag}>")
         (d / "case.xml").write_text(xml)
-        assert main([str(d / "case.xml"), str(d / "out"), "--quiet", "--allow-no-fluid"]) == 0
+        assert main([str(d / "case.xml"), str(d / "out"), "--quiet"]) == 0
         case = read_case(d / "out" / "case.h5")
         order = np.lexsort(case.particles["pos"].T)
         results[ext] = (case.particles["pos"][order], case.particles["mk"][order])

@@ -1,0 +1,97 @@
+"""<drawextrude>: a polyline extruded along a vector, as GenCase draws it.
+
+On the lattice the extrusion is the surface of its quads (two triangles each, the triangle
+surface rule of ``gencase.shapes``), one surface per layer of ``<layers vdp>``; a layer is
+the polyline offset in its plane by vdp*dp along the normals cross(edge, extrusion) with
+mitred corners (conformance probe 21_extrude).
+
+In free draw mode (``<setfrdrawmode auto="true">``) GenCase puts particles on each quad
+off the lattice (probe 64_extrude_freedraw): a quad with sides a (the segment) and b (the
+extrusion) gets the (na+1) x (nb+1) points p0 + i*a/na + j*b/nb with
+na = ceil(|a|/dp), nb = ceil(|b|/dp); quads sharing an edge share its points (drawn once).
+The free particles take the place of the lattice nodes closer than 0.75 dp to them.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+# free particles closer than this (in dp) to a later one are removed, and so are the
+# lattice nodes that close to a free particle (64_extrude_freedraw: removed at 0.748 dp,
+# kept at 0.755 and 0.792 dp)
+FREE_MIN_DIST = 0.75
+
+
+def offset_polyline(p, vn, dist, closed):
+    """The polyline p (n,3) offset by dist (m) along its in-plane normals cross(edge, vn)
+    (vn: unit extrusion direction), with mitred corners."""
+    p = np.asarray(p, dtype=np.float64)
+    if dist == 0:
+        return p
+    n = len(p)
+    segs = [(i, (i + 1) % n) for i in range(n if closed else n - 1)]
+    normals = []
+    for i, j in segs:
+        nr = np.cross(p[j] - p[i], vn)
+        nn = np.linalg.norm(nr)
+        normals.append(nr / nn if nn > 0 else np.zeros(3))
+    out = []
+    for k in range(n):
+        ns = [normals[s] for s, (i, j) in enumerate(segs) if j == k] + \
+             [normals[s] for s, (i, j) in enumerate(segs) if i == k]
+        if len(ns) == 1:
+            out.append(p[k] + dist * ns[0])
+            continue
+        m = ns[0] + ns[1]
+        mm = np.linalg.norm(m)
+        if mm < 1e-12:
+            out.append(p[k] + dist * ns[0])
+            continue
+        m = m / mm
+        out.append(p[k] + dist * m / max(float(m @ ns[0]), 1e-6))
+    return np.array(out)
+
+
+def segments(q, closed):
+    """(start, end) pairs of the polyline q, closing it back to its first point if closed."""
+    return list(zip(q[:-1], q[1:])) + ([(q[-1], q[0])] if closed else [])
+
+
+def surface_triangles(q, v, closed):
+    """Triangles (2 per segment) of the polyline q extruded by the vector v."""
+    tris = []
+    for a, b in segments(q, closed):
+        tris += [np.array([a, b, b + v]), np.array([a, b + v, a + v])]
+    return tris
+
+
+def free_points(q, v, closed, dp):
+    """Free draw mode particles of the polyline q extruded by v: a grid of spacing at most
+    dp on every quad, drawn quad after quad; a quad's points remove the points of the quads
+    before it that lie closer than FREE_MIN_DIST*dp (at a corner of the polyline the later
+    segment's points stay; on a shared edge its points are drawn once).  Returns (kept
+    (N,3), every point drawn (M,3)): the lattice nodes near any point drawn are erased."""
+    nb = max(1, int(np.ceil(np.linalg.norm(v) / dp - 1e-9)))
+    kept = np.zeros((0, 3))
+    drawn = []
+    for a, b in segments(q, closed):
+        na = max(1, int(np.ceil(np.linalg.norm(b - a) / dp - 1e-9)))
+        i, j = np.meshgrid(np.arange(na + 1), np.arange(nb + 1), indexing="ij")
+        Q = a + (i.reshape(-1, 1) / na) * (b - a) + (j.reshape(-1, 1) / nb) * v
+        kept = np.vstack([kept[~near(kept, Q, FREE_MIN_DIST * dp)], Q])
+        drawn.append(Q)
+    return kept, np.vstack(drawn) if drawn else kept
+
+
+def near(A, B, r):
+    """For each point of A (n,3): is a point of B (m,3) closer than r?"""
+    out = np.zeros(len(A), dtype=bool)
+    if len(A) == 0 or len(B) == 0:
+        return out
+    lo, hi = B.min(0) - r, B.max(0) + r
+    cand = np.nonzero(np.all((A >= lo) & (A <= hi), axis=1))[0]
+    for s in range(0, len(cand), 256):
+        c = cand[s:s + 256]
+        d2 = ((A[c, None, :] - B[None, :, :]) ** 2).sum(-1)
+        out[c] = (d2 < r * r).any(1)
+    return out
