@@ -54,3 +54,36 @@ def test_free_drawn_cylinder_of_the_mdbc_example(tmp_path):
     assert abs(r.max() - 0.0975) < 1e-6
     fl = case.pos[case.type == 3]
     assert np.hypot(fl[:, 0] - c[0], fl[:, 2] - c[2]).min() > r.max()
+
+
+# ------------------------------------------------------------ identical to GenCase
+# GenCase v5.0.229's particles for the examples gencase builds identically (counts per mk
+# block, a hash of every position, sampled positions and densities, the constants), at
+# their own dp; see tests/data/gencase_examples/SOURCE.md.  Of the other example cases:
+# GenCase v5.0 stops on the v5.4 inlet/outlet and normals syntax (densitydepth, norplane,
+# norgeometry: ReverseFlow, Waves2D, CaseMeshdata, the v5.4/ copies) or on the missing
+# Hull.vtk (CurrentHull); OpenChannel_Re100 differs in B (GenCase's rule for the speed of
+# sound with inlets), Poiseuille and FlowFrCylinder_Re200 (its free-drawn cylinder) in
+# geometry; the 3-D cases of 100 K to 1 M particles take too long for the suite.
+IDENTICAL = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data",
+                         "gencase_examples")
+IDENTICAL_CASES = sorted(d for d in os.listdir(IDENTICAL)
+                         if os.path.exists(os.path.join(IDENTICAL, d, "expected.json")))
+
+
+def test_identical_examples_present():
+    assert len(IDENTICAL_CASES) == 8
+
+
+@pytest.mark.parametrize("key", IDENTICAL_CASES)
+def test_example_identical_to_gencase(key, tmp_path, checker, capsys):
+    pdir = os.path.join(IDENTICAL, key)
+    with open(os.path.join(pdir, "expected.json")) as f:
+        exp = json.load(f)
+    assert main([os.path.join(EXAMPLES, exp["source_xml"]), str(tmp_path), "--name", "case",
+                 "--quiet"]) == 0, capsys.readouterr().err
+    lines = []
+    ours = checker.read_ours(str(tmp_path / "case.h5"))
+    assert checker.compare(pdir, ours, out=lines.append), "\n".join(lines)
+    summary = json.loads((tmp_path / "case.json").read_text())
+    assert summary["gencase_summary"] == exp["gencase_summary"]
