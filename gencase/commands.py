@@ -15,7 +15,7 @@ import numpy as np
 
 from sphsolver.errors import InputError, closest_name
 
-from . import extrude, meshes, shapes
+from . import dpctes, extrude, meshes, shapes
 from .grid import FREE_COVERED, flood
 
 COMMON_ATTRS = {"comment", "units_comment", "if"}
@@ -66,6 +66,8 @@ class Interpreter:
         self.nextbound = False
         self.nextfluid = False
         self.linebegin = None
+        self.dpctes = dpctes.defaults()      # <setdpctes> constants
+        self.dpctes_saved = []
         self.depth = 0
         self.used_mk = {}      # mk -> (kind, number)
         self.free_points = []  # (pos (N,3), mk) drawn off the lattice
@@ -214,6 +216,7 @@ class Interpreter:
                            "yet (no particles would be made for it)"
                            + (f": {why}" if why else ""),
                            "remove it, or switch it off by renaming it <_" + node.tag + ">")
+        dpctes.check_drawing(self, node)
         if self.freedraw and node.tag.startswith(("draw", "fill")) and node.tag not in FREE_OK:
             raise self.err(node, f"<{node.tag}> in free draw mode (<setfrdrawmode "
                            "auto=\"true\">) is not supported by this gencase",
@@ -235,12 +238,6 @@ NOT_BUILT_WHY = {
                   "(as in the template) is not documented",
     "setpattern": "how a <patterns> string maps onto the lattice (cell order, anchor) is not "
                   "documented",
-    "setdpctes": "its constants change which nodes lines, triangles, spheres and cylinders "
-                 "take (cteline=\"1\": a line takes the nodes within about 1 dp of it, 102 "
-                 "instead of 40 on a 32 dp line); the rule of each constant is not "
-                 "reproduced",
-    "dpctessave": "goes with setdpctes", "dpctesload": "goes with setdpctes",
-    "dpctesreset": "goes with setdpctes",
     "clipdomain": _CLIP, "clipplane": _CLIP, "clipbox": _CLIP,
 }
 FREE_OK = {"drawbox", "drawsphere", "drawcylinder", "drawpoint", "drawpoints", "drawextrude"}
@@ -800,10 +797,9 @@ def h_drawpoints(self, node):
 
 
 def _lines(self, pts):
-    def fn(g):
-        allp = np.vstack([shapes.line_points(g, a, b) for a, b in zip(pts[:-1], pts[1:])])
-        return shapes.points_mask(g, allp)
-    self.paint(fn)
+    cte = self.dpctes["cteline"]
+    self.paint(lambda g: shapes.union([shapes.segment_mask(g, a, b, cte)
+                                       for a, b in zip(pts[:-1], pts[1:])]))
 
 
 def h_drawline(self, node):
@@ -1776,8 +1772,7 @@ HANDLERS = {
     "drawfigure": NOT_BUILT, "fillprism": h_fillprism, "fillfigure": NOT_BUILT,
     "redrawnearbox": h_redrawnearbox, "setpattern": NOT_BUILT, "drawrotate": NOT_BUILT,
     "rotateadv": h_rotateadv, "rotateaxis": NOT_BUILT, "movecenter": NOT_BUILT,
-    "setdpctes": NOT_BUILT, "dpctessave": NOT_BUILT, "dpctesload": NOT_BUILT,
-    "dpctesreset": NOT_BUILT, "mksave": h_mksave, "mkload": h_mkload,
+    **dpctes.HANDLERS, "mksave": h_mksave, "mkload": h_mkload,
     "statesave": h_statesave, "stateload": h_stateload, "varssave": h_varssave,
     "varsload": h_varsload, "clipreset": h_ignore, "clipdomain": NOT_BUILT,
     "clipplane": NOT_BUILT, "clipbox": NOT_BUILT, "setmkbackvoid": NOT_BUILT, "setmkbackfluid": NOT_BUILT,

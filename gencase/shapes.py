@@ -340,19 +340,32 @@ def points_mask(grid, pts):
     return lo, hi, m
 
 
-def line_points(grid, a, b):
-    """Points of the segment a-b as GenCase draws it (19_lines_points): the ends snap to
-    nodes, then N+1 evenly spaced points with N = max|dk| - min|dk| (dk the node steps
-    on x, y, z; max|dk| when they are all equal); each point then snaps to a node."""
+def segment_mask(grid, a, b, thickness=0.6):
+    """The nodes of the segment a-b as GenCase draws it: the ends snap to nodes, and the
+    line takes every node closer than thickness*dp to the snapped segment (thickness:
+    <setdpctes cteline>, GenCase's default 0.6; 19_lines_points, 66_setdpctes_cteline)."""
     ka = grid.snap(a).astype(np.float64)
     kb = grid.snap(b).astype(np.float64)
     if grid.n[1] == 1:
         ka[1] = kb[1] = 0.0
-    d = np.abs(kb - ka)
-    n = int(d.max() - d.min()) or int(d.max())
-    n = max(n, 1)
-    t = np.linspace(0.0, 1.0, n + 1)[:, None]
-    return grid.pos(np.floor(ka + t * (kb - ka) + 0.5 + 1e-9))
+    pad = int(np.ceil(thickness)) + 1
+    r = grid.clip_range(np.minimum(ka, kb).astype(np.int64) - pad,
+                        np.maximum(ka, kb).astype(np.int64) + pad)
+    if r is None:
+        return None
+    lo, hi = r
+    x, y, z = grid.axes(lo, hi)
+    A, B = grid.pos(ka), grid.pos(kb)
+    ab = B - A
+    L2 = float(ab @ ab)
+    if L2 == 0:
+        return None                   # both ends on one node: GenCase draws nothing
+    dx, dy, dz = x - A[0], y - A[1], z - A[2]
+    t = np.clip((dx * ab[0] + dy * ab[1] + dz * ab[2]) / L2, 0.0, 1.0)
+    d2 = (dx - t * ab[0]) ** 2 + (dy - t * ab[1]) ** 2 + (dz - t * ab[2]) ** 2
+    # strictly closer: a node at exactly thickness*dp (an axis-parallel line with
+    # cteline 1) is not taken
+    return lo, hi, d2 < (thickness * grid.dp) ** 2 * (1.0 - 1e-9)
 
 
 # ---------------------------------------------------------------------- triangles

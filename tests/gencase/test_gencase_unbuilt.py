@@ -13,7 +13,6 @@ UNBUILT = {
     "fillfigure": ('<fillfigure x="0.1" y="0.1" z="0.1"><points><point x="0" y="0" z="0" />'
                    "</points></fillfigure>", "not closed"),
     "setpattern": ('<setpattern name="brick" />', "patterns"),
-    "setdpctes": ('<setdpctes ctesphere="0.4" />', "default widths"),
     "clipplane": ('<clipplane><point x="0" y="0" z="0" /><vector x="0" y="0" z="1" />'
                   "</clipplane>", "side"),
     "clipbox": ('<clipbox><point x="0" y="0" z="0" /><size x="1" y="1" z="1" /></clipbox>',
@@ -51,3 +50,17 @@ def test_unbuilt_mesh_option_is_a_clear_error(tmp_path, capsys, opt):
     xml, needle = MESH_OPTIONS[opt]
     code, err, out, path = run_case(tmp_path, BASE.replace("@EXTRA@", xml), capsys)
     assert_bad(code, err, out, path, needle, "not supported")
+
+
+@pytest.mark.parametrize("ctes,shape,needle", [
+    ('ctesphere="0.4"', '<drawsphere radius="0.1"><point x="0.2" y="0.2" z="0.2" /></drawsphere>',
+     "<drawsphere> with ctesphere=0.4"),
+    ('cteline="1.5"', '<drawline><point x="0" y="0" z="0" /><point x="0.3" y="0.1" z="0.2" />'
+     '</drawline>', "<drawline> with cteline=1.5"),
+    ('ctetrianglelimits="0.3"', '<drawtriangle><point x="0" y="0" z="0" /><point x="0.3" y="0" '
+     'z="0" /><point x="0" y="0.3" z="0.1" /></drawtriangle>', "ctetrianglelimits=0.3")])
+def test_drawing_with_an_unbuilt_dpctes_thickness_is_a_clear_error(tmp_path, capsys, ctes,
+                                                                     shape, needle):
+    xml = f'<setmkbound mk="0" /><setdpctes {ctes} />{shape}'
+    code, err, out, path = run_case(tmp_path, BASE.replace("@EXTRA@", xml), capsys)
+    assert_bad(code, err, out, path, needle, "not supported", "<dpctesreset />")
