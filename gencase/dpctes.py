@@ -86,6 +86,10 @@ def h_setdpctes(self, node):
                            "a thickness >= 0 in dp" if k in THICKNESS else
                            "a whole number of sides")
         self.dpctes[k] = v
+        if k in NUMSIDES and v != DEFAULT_NUMSIDES:
+            self.warn(f"{self.file}:{node.line}: <setdpctes {k}=\"{node.attrib[k]}\">: the "
+                      "sides of GenCase's round shape polygons; it changes no particle, and "
+                      f"gencase's <shapeout> files keep {DEFAULT_NUMSIDES} sides")
 
 
 def h_dpctessave(self, node):
