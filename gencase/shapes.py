@@ -360,12 +360,17 @@ def segment_mask(grid, a, b, thickness=0.6):
     L2 = float(ab @ ab)
     if L2 == 0:
         return None                   # both ends on one node: GenCase draws nothing
-    dx, dy, dz = x - A[0], y - A[1], z - A[2]
-    t = np.clip((dx * ab[0] + dy * ab[1] + dz * ab[2]) / L2, 0.0, 1.0)
-    d2 = (dx - t * ab[0]) ** 2 + (dy - t * ab[1]) ** 2 + (dz - t * ab[2]) ** 2
     # strictly closer: a node at exactly thickness*dp (an axis-parallel line with
     # cteline 1) is not taken
-    return lo, hi, d2 < (thickness * grid.dp) ** 2 * (1.0 - 1e-9)
+    lim = (thickness * grid.dp) ** 2 * (1.0 - 1e-9)
+    m = np.zeros((len(x), y.shape[1], z.shape[2]), dtype=bool)
+    dy, dz = y - A[1], z - A[2]
+    for i0 in range(0, len(x), 32):            # slabs of x: bounded temporaries
+        dx = x[i0:i0 + 32] - A[0]
+        t = np.clip((dx * ab[0] + dy * ab[1] + dz * ab[2]) / L2, 0.0, 1.0)
+        m[i0:i0 + 32] = ((dx - t * ab[0]) ** 2 + (dy - t * ab[1]) ** 2
+                         + (dz - t * ab[2]) ** 2) < lim
+    return lo, hi, m
 
 
 # ---------------------------------------------------------------------- triangles
