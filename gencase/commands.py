@@ -19,6 +19,10 @@ from . import dpctes, extrude, meshes, shapes
 from .grid import FREE_COVERED, flood
 
 COMMON_ATTRS = {"comment", "units_comment", "if"}
+# GenCase reads x, y and z of these without a default ("Attribute 'z' is missing"); of
+# <drawscale> and <drawmove> it does not require them
+XYZ_REQUIRED = {"point", "size", "endpoint", "move", "scale", "extrude", "setlinebegin",
+                "drawpoint"}
 XYZ_TAGS = {"point", "size", "endpoint", "move", "scale", "extrude", "drawscale", "drawmove",
             "direction", "setlinebegin", "drawlineto", "drawpoint"}
 
@@ -121,7 +125,8 @@ class Interpreter:
     def xyz(self, node, default=0.0, keys=("x", "y", "z")):
         if node.tag in XYZ_TAGS:
             self.check_attrs(node, set(keys))
-        return np.array([self.num(node, k, default) for k in keys], dtype=np.float64)
+        required = node.tag in XYZ_REQUIRED
+        return np.array([self.num(node, k, default, required) for k in keys], dtype=np.float64)
 
     def points(self, node, tag="point"):
         return [self.xyz(c) for c in node.children if c.tag == tag]
@@ -432,7 +437,7 @@ def h_rotate(self, node):
     ang = self.num(node, "ang", 0.0)
     if str(self.attr(node, "anglesunits", "degrees")).startswith("rad"):
         ang = math.degrees(ang)
-    _apply(self, m3=_rot([self.num(node, k, 0.0) for k in "xyz"], ang))
+    _apply(self, m3=_rot([self.num(node, k, required=True) for k in "xyz"], ang))
 
 
 def h_rotateline(self, node):

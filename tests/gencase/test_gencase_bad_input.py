@@ -225,3 +225,10 @@ def test_free_drawn_extrude_in_2d_is_refused(tmp_path, capsys):
         .replace('<pointmax x="1.0" y="1.0" z="1.0" />', '<pointmax x="1.0" y="-0.1" z="1.0" />')
     code, err, out, xml = run_case(tmp_path, text, capsys)
     assert_bad(code, err, out, xml, "free draw mode in a 2-D case")
+
+
+def test_point_without_z(tmp_path, capsys):
+    # GenCase: "Attribute 'z' is missing" (x, y, z of a point, size, move, ... are required)
+    text = BASE.replace('<point x="0" y="0" z="0" />', '<point x="0" y="0" />')
+    code, err, out, xml = run_case(tmp_path, text.replace("@EXTRA@", ""), capsys)
+    assert_bad(code, err, out, xml, "<point> needs the attribute 'z'")
