@@ -193,6 +193,8 @@ class Interpreter:
             r = fn(g)
             if r is not None:
                 g.paint(r[0], r[1], r[2], code)
+                if code and self.free_points:
+                    _drop_free_near(self, g, *r)
         self.after_draw()
 
     def after_draw(self):
@@ -611,6 +613,37 @@ def _erase_under_free(self, fn):
             g.paint(r[0], r[1], r[2], 0)
 
 
+def _drop_free_near(self, g, lo, hi, mask):
+    """Lattice particles drawn after free ones remove the free particles closer than
+    extrude.FREE_MIN_DIST*dp to them (45_freedrawmode: the bottom rings of a cylinder
+    under a wall drawn later; 67_freedraw_over_fluid)."""
+    r2 = (extrude.FREE_MIN_DIST * g.dp) ** 2
+    full = np.broadcast_to(np.asarray(mask, dtype=bool), tuple(hi - lo + 1))
+    for n, (P, code) in enumerate(self.free_points):
+        if len(P) == 0:
+            continue
+        base = np.floor((P - g.origin) / g.dp - extrude.FREE_MIN_DIST).astype(np.int64)
+        drop = np.zeros(len(P), dtype=bool)
+        for off in np.ndindex(3, 3, 3):
+            k = base + np.array(off)
+            inside = np.all((k >= lo) & (k <= hi), axis=1)
+            near = inside & (((g.pos(k) - P) ** 2).sum(1) < r2)
+            kk = k[near] - lo
+            hit = np.zeros(len(P), dtype=bool)
+            hit[np.flatnonzero(near)] = full[kk[:, 0], kk[:, 1], kk[:, 2]]
+            drop |= hit
+        if drop.any():
+            self.free_points[n] = (P[~drop], code)
+
+
+def _add_round_free(self, P):
+    """Free particles of a sphere or cylinder: they empty the lattice nodes closer than
+    0.75 dp to them (mdbc__05_FlowCylinder: the fluid node at the centre, 0.975 dp from
+    the inner ring, stays), as those of a free-drawn extrusion."""
+    _erase_near_free(self, P, FREE_COVERED)
+    _add_free(self, P)
+
+
 def _add_free(self, P):
     if not self.drawpoints or self.kind == "void" or len(P) == 0:
         return
@@ -637,38 +670,8 @@ def h_drawsphere(self, node):
     for L in (layers or [0.0]) if self.keep_shapes else ():
         self.record(_sphere_triangles(c, r * scale + L * self.canvas.dp))
     if self.freedraw:
-        rr = r * scale
-        _erase_under_free(self, lambda g: _ball_mask(g, c, rr + 0.5 * g.dp))
-        return _free_sphere(self, c, rr)
+        return _free_sphere(self, c, r * scale)
     self.paint(lambda g: shapes.sphere_mask(g, c, r * scale, mode, layers))
-
-
-def _ball_mask(g, c, r):
-    rr = g.clip_range(g.index_floor(c - r) - 1, g.index_ceil(c + r) + 1)
-    if rr is None:
-        return None
-    lo, hi = rr
-    x, y, z = g.axes(lo, hi)
-    return lo, hi, (x - c[0]) ** 2 + (y - c[1]) ** 2 + (z - c[2]) ** 2 < r * r
-
-
-def _rod_mask(g, p1, p2, r):
-    lo_p, hi_p = np.minimum(p1, p2) - r, np.maximum(p1, p2) + r
-    rr = g.clip_range(g.index_floor(lo_p) - 1, g.index_ceil(hi_p) + 1)
-    if rr is None:
-        return None
-    lo, hi = rr
-    x, y, z = g.axes(lo, hi)
-    ax = p2 - p1
-    L = np.linalg.norm(ax)
-    u = ax / L
-    dx, dy, dz = x - p1[0], y - p1[1], z - p1[2]
-    sa = dx * u[0] + dy * u[1] + dz * u[2]
-    rad2 = dx * dx + dy * dy + dz * dz - sa * sa
-    m = (rad2 < r * r) & (sa >= -1e-9 * g.dp) & (sa <= L + 1e-9 * g.dp)
-    if g.n[1] == 1 and abs(u[1]) > 0.999:
-        m = rad2 < r * r          # 2-D: the circle in the plane
-    return lo, hi, np.broadcast_to(m, tuple(hi - lo + 1))
 
 
 def _inbox_mask(g, a, b):
@@ -708,7 +711,7 @@ def _free_sphere(self, c, r):
             th = np.pi * k / m
             pts.append(_ring(Rd * np.sin(th), R * np.cos(th) / dp, c / dp, frame) * dp)
     if pts:
-        _add_free(self, np.vstack(pts))
+        _add_round_free(self, np.vstack(pts))
 
 
 def _free_circles_2d(self, centre, r, nr):
@@ -717,15 +720,16 @@ def _free_circles_2d(self, centre, r, nr):
     dp = self.canvas.dp
     c2 = centre.copy()
     c2[1] = self.canvas.pmin[1]
-    fr = (np.array([1.0, 0, 0]), np.array([0, 0, 1.0]), np.array([0, 1.0, 0]))
+    fr = (np.array([0, 0, 1.0]), np.array([1.0, 0, 0]), np.array([0, 1.0, 0]))
     pts = [_ring(r * i / nr / dp, 0.0, c2 / dp, fr) * dp for i in range(1, nr + 1)]
     if pts:
-        _add_free(self, np.vstack(pts))
+        _add_round_free(self, np.vstack(pts))
 
 
 def _free_cylinder(self, p1, p2, r):
     """Free draw mode cylinder: rings at i*dp (i = 1..r/dp) on every level j*dp above p1
-    (j = 1..L/dp), as 45_freedrawmode."""
+    (j = 0..L/dp; 67_freedraw_over_fluid, and 45_freedrawmode where a wall drawn later on
+    the lattice takes the place of the bottom level)."""
     dp = self.canvas.dp
     axis = p2 - p1
     L = np.linalg.norm(axis)
@@ -743,11 +747,11 @@ def _free_cylinder(self, p1, p2, r):
         # a 2-D case: the cylinder across the x-z plane is its circles in that plane
         _free_circles_2d(self, p1, r, nr)
         return
-    for j in range(1, nl + 1):
+    for j in range(0, nl + 1):
         for i in range(1, nr + 1):
             pts.append(_ring(r * i / nr / dp, L * j / nl / dp, p1 / dp, (u, v, w)) * dp)
     if pts:
-        _add_free(self, np.vstack(pts))
+        _add_round_free(self, np.vstack(pts))
 
 
 def _mask_bits(self, node):
@@ -779,7 +783,6 @@ def h_drawcylinder(self, node):
     for L in (layers or [0.0]) if self.keep_shapes else ():
         self.record(_cylinder_triangles(p[0], p[1], r + L * self.canvas.dp, mask))
     if self.freedraw:
-        _erase_under_free(self, lambda g: _rod_mask(g, p[0], p[1], r + 0.5 * g.dp))
         return _free_cylinder(self, p[0], p[1], r)
     self.paint(lambda g: shapes.cylinder_mask(g, p[0], p[1], r, mode, mask, layers))
 

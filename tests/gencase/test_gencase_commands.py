@@ -76,20 +76,6 @@ def test_redrawnearbox_limits_redrawnear(tmp_path):
     assert int(np.sum(twice[1] == 11)) == 2 * 17 * 9
 
 
-def test_free_draw_shape_replaces_the_lattice_under_it(tmp_path):
-    """A sphere drawn off the lattice inside a fluid box: its shells, and no lattice fluid
-    node inside it (particles would overlap)."""
-    body = ('<setmkfluid mk="0" /><drawbox><boxfill>solid</boxfill><point x="0" y="0" z="0" />'
-            '<size x="0.8" y="0.8" z="0.8" /></drawbox><setmkbound mk="0" />'
-            '<setfrdrawmode auto="true" /><drawsphere radius="0.2"><point x="0.4" y="0.4" '
-            'z="0.4" /></drawsphere><setfrdrawmode auto="false" />')
-    pos, mk = run(tmp_path, body)
-    r = np.linalg.norm(pos - 0.4, axis=1)
-    shells = r[mk == 10]
-    assert np.allclose(np.unique(np.round(shells / 0.05, 6)), [1, 2, 3, 4])
-    assert r[mk == 1].min() >= 0.2 + 0.5 * 0.05 - 1e-12
-
-
 def test_pointref_anchors_the_lattice(tmp_path):
     """v5.4 <pointref>: the lattice is fitted so that pointref is a node."""
     head = HEAD.replace('<pointmin x="-0.1" y="-0.1" z="-0.1" />',

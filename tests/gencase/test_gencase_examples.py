@@ -40,22 +40,6 @@ def test_example(path, tmp_path, capsys):
     assert c["fluid"] > 0 or has_inout
 
 
-def test_free_drawn_cylinder_of_the_mdbc_example(tmp_path):
-    """mdbc__05_FlowCylinder draws its cylinder in free draw mode in a 2-D case: a ring
-    of particles of mk 10 around the centre, no fluid inside it."""
-    import numpy as np
-    from gencase.cli import generate
-    case = generate(os.path.join(EXAMPLES, "mdbc__05_FlowCylinder",
-                                 "CaseFlowFrCylinder_Re200_Def.xml"))
-    cyl = case.pos[case.mk == 10]
-    assert len(cyl) > 1000
-    c = cyl.mean(0)
-    r = np.hypot(cyl[:, 0] - c[0], cyl[:, 2] - c[2])
-    assert abs(r.max() - 0.0975) < 1e-6
-    fl = case.pos[case.type == 3]
-    assert np.hypot(fl[:, 0] - c[0], fl[:, 2] - c[2]).min() > r.max()
-
-
 # ------------------------------------------------------------ identical to GenCase
 # GenCase v5.0.229's particles for the examples gencase builds identically (counts per mk
 # block, a hash of every position, sampled positions and densities, the constants), at
@@ -63,8 +47,9 @@ def test_free_drawn_cylinder_of_the_mdbc_example(tmp_path):
 # GenCase v5.0 stops on the v5.4 inlet/outlet and normals syntax (densitydepth, norplane,
 # norgeometry: ReverseFlow, Waves2D, CaseMeshdata, the v5.4/ copies) or on the missing
 # Hull.vtk (CurrentHull); OpenChannel_Re100 differs in B (GenCase's rule for the speed of
-# sound with inlets), Poiseuille and FlowFrCylinder_Re200 (its free-drawn cylinder) in
-# geometry; the 3-D cases of 100 K to 1 M particles take too long for the suite.
+# sound with inlets), Poiseuille (periodic) and DamBreak3D (mDBC walls) in geometry; the 3-D
+# cases of 100 K to 1 M particles take too long for the suite.  FlowFrCylinder_Re200 draws
+# its cylinder in free draw mode (rings from +z, the fluid node at its centre kept).
 IDENTICAL = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data",
                          "gencase_examples")
 IDENTICAL_CASES = sorted(d for d in os.listdir(IDENTICAL)
@@ -72,7 +57,7 @@ IDENTICAL_CASES = sorted(d for d in os.listdir(IDENTICAL)
 
 
 def test_identical_examples_present():
-    assert len(IDENTICAL_CASES) == 8
+    assert len(IDENTICAL_CASES) == 9
 
 
 @pytest.mark.parametrize("key", IDENTICAL_CASES)
