@@ -13,7 +13,7 @@ from sphsolver.cli import main as solver_main
 from sphsolver.errors import InputError
 from sphsolver.io import read_case
 from sphsolver.physics.floating import parse_floatings
-from sphsolver.run import resolved_parameters
+from sphsolver.case_support import resolved_parameters
 
 CONFORMANCE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data",
                            "conformance")
