@@ -5,7 +5,7 @@
 from __future__ import annotations
 
 from . import params
-from .errors import InputError
+from .errors import InputError, closest_name
 
 # blocks of a case file and what the solver does with them
 HANDLED_BLOCKS = {"motion", "inout", "periodic", "shifting", "simulationdomain", "floatings"}
@@ -27,9 +27,18 @@ UNSUPPORTED_BLOCKS = {"floating": "floating bodies (a <floating> outside <floati
 def resolved_parameters(case, overrides: dict) -> dict:
     """Registry defaults <- case parameters <- command-line overrides (already parsed)."""
     values = params.defaults()
+    unknown = sorted(k for k in (case.parameters or {}) if k not in params.PARAMETERS)
+    if unknown:
+        # gencase copies every key of the XML (as GenCase does); what a key unknown here
+        # changes in DualSPHysics cannot be honoured, so the run is refused, not guessed
+        raise InputError(f"the case sets the execution parameter(s) {', '.join(unknown)}, "
+                         "unknown to this solver (" + closest_name(unknown[0], params.PARAMETERS)
+                         + "): what they change cannot be honoured",
+                         file=case.constants.get("source_xml") if case.constants else None,
+                         valid="remove them from <execution><parameters> (or switch them off "
+                         "as key=\"#...\"), or run the case with DualSPHysics")
     for k, v in (case.parameters or {}).items():
-        if k in params.PARAMETERS:
-            values[k] = params.PARAMETERS[k].parse(v) if isinstance(v, str) else v
+        values[k] = params.PARAMETERS[k].parse(v) if isinstance(v, str) else v
     values.update(overrides)
     if values.get("DeltaSPH", 0) > 0 and "DensityDT" not in (case.parameters or {}) \
             and "DensityDT" not in overrides:
