@@ -130,3 +130,26 @@ def test_bad_normals_exit_2(tmp_path, capsys, op, needle):
     code, _ = gen(tmp_path, xml)
     err = capsys.readouterr().err
     assert code == 2 and needle in err and "B_Def.xml" in err, err
+
+
+def test_sphere_normals_end_on_the_sphere(tmp_path):
+    """<boundnormal_sphere inside="true"> on the tank bottom (centre 0.49 m below x = 0.2):
+    particles inside within 2h of the surface get the vector to it, the others none."""
+    text = open(STILL).read()
+    a = text.index("<initialize>") + len("<initialize>")
+    b = text.index("</initialize>")
+    op = ('<boundnormal_sphere mkbound="0"><center x="0.2" y="0" z="-0.5" /><radius v="0.49" />'
+          '<inside v="true" /><maxdisth v="2" /></boundnormal_sphere>')
+    xml = tmp_path / "S_Def.xml"
+    xml.write_text(text[:a] + op + text[b:])
+    code, case = gen(tmp_path, xml)
+    assert code == 0
+    p, n = case.particles["pos"], case.particles["normal"]
+    c = np.array([0.2, 0.0, -0.5])
+    bot = by_mkbound(case, 0)
+    r = np.linalg.norm(p - c, axis=1)
+    d = 0.49 - r
+    expect = bot & (d > 0) & (d <= 2 * case.constants["h"])
+    has = np.any(n != 0, axis=1)
+    assert expect.sum() > 10 and np.array_equal(has, expect)
+    np.testing.assert_allclose(np.linalg.norm(p[has] + n[has] - c, axis=1), 0.49, atol=1e-6)
