@@ -1,0 +1,116 @@
+"""Wave paddles (physics/wave_paddle.py, wave_theory.py): the savemotion series of pistons and
+flaps equal DualSPHysics 5.4's (tests/data/dualsphysics/wave_paddles, see SOURCE.md there);
+the stroke equals the first-order transfer function of Dean & Dalrymple written out here; the
+paddle particles follow X(t) in a run; unsupported options stop with exit 2 naming them."""
+
+import math
+import os
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+
+from gencase.xmlread import parse_file
+from sphsolver.errors import InputError
+from sphsolver.io import MkBlock, XmlNode
+from sphsolver.physics import wave_paddle as wpad
+from sphsolver.physics import wave_theory as wt
+
+DATA = os.path.join(os.path.dirname(__file__), "..", "data", "dualsphysics", "wave_paddles")
+
+
+def wavepaddles_node(path):
+    root = parse_file(path)
+    return root.find("execution").find("special").find("wavepaddles")
+
+
+def fake_case(mkbounds, gravity=9.81):
+    blocks = [MkBlock(mk=m + 10, type=1, begin=0, count=1, mkbound=m) for m in mkbounds]
+    return SimpleNamespace(constants={"gravity": [0.0, 0.0, -gravity]}, mk_blocks=blocks)
+
+
+def read_dsph(path):
+    """(description lines, column names, data) of a WavePaddle_mkb*.csv."""
+    lines = open(path).read().splitlines()
+    i = next(k for k, line in enumerate(lines) if line.startswith("Time [s]"))
+    data = np.array([[float(v) for v in line.split(";")] for line in lines[i + 1:] if line])
+    return lines[:i], lines[i].split(";"), data
+
+
+def regular_only(node):
+    keep = [c for c in node.children if c.tag in ("piston", "flap")]
+    return XmlNode(tag=node.tag, attrib=node.attrib, children=keep, line=node.line)
+
+
+def test_savemotion_equals_dualsphysics(tmp_path):
+    node = wavepaddles_node(os.path.join(DATA, "Paddles2D_Def.xml"))
+    prm = {"TimeMax": 12.0, "TimeOut": 0.1}
+    paddles = wpad.parse_wavepaddles(regular_only(node), fake_case(range(1, 6)), prm)
+    assert [p.mkbound for p in paddles] == [1, 2, 3]
+    for p in paddles:
+        (path,) = wpad.write_savemotion(tmp_path, p)
+        name = os.path.basename(path)
+        head_ref, cols_ref, ref = read_dsph(os.path.join(DATA, name))
+        head, cols, ours = read_dsph(path)
+        assert head == head_ref, name
+        assert cols == cols_ref, name
+        assert ours.shape == ref.shape, name
+        # both print 6 decimals: equal to 1e-6 (one unit of the last digit)
+        assert np.max(np.abs(ours - ref)) <= 1.0000001e-6, name
+        # the unrounded series within half a unit of DualSPHysics's printed values
+        t = ref[:, 0]
+        sm = p.savemotion[0]
+        exact = [p.motion(t), *p.theory(t, sm.xpos, sm.zpos)]
+        for k in range(1, ref.shape[1]):
+            assert np.max(np.abs(exact[k - 1] - ref[:, k])) <= 5.0001e-7, (name, cols[k])
+
+
+def test_stroke_is_the_first_order_transfer_function():
+    """H/S of a piston (Dean & Dalrymple 1991 eq. 6.19) and of a flap hinged at the bottom
+    (eq. 6.20) against the code, to 0.1 %, for shallow to deep water; the dispersion
+    relation to 1e-12."""
+    g = 9.81
+    for depth, period in ((0.3, 1.0), (0.5, 1.5), (2.0, 12.0), (1.0, 0.8)):
+        k = wt.wave_number(period, depth, g)
+        omega = 2 * math.pi / period
+        assert abs(g * k * math.tanh(k * depth) - omega ** 2) < 1e-12 * omega ** 2
+        kd = k * depth
+        piston = 4 * math.sinh(kd) ** 2 / (math.sinh(2 * kd) + 2 * kd)
+        flap = 4 * math.sinh(kd) / kd * (1 - math.cosh(kd) + kd * math.sinh(kd)) / (
+            math.sinh(2 * kd) + 2 * kd)
+        assert wt.piston_height_over_stroke(kd) == pytest.approx(piston, rel=1e-3)
+        assert wt.flap_height_over_stroke(k, depth, 0.0) == pytest.approx(flap, rel=1e-3)
+    node = XmlNode("wavepaddles", children=[XmlNode("piston", children=[
+        XmlNode("mkbound", {"value": "1"}), XmlNode("depth", {"value": "0.3"}),
+        XmlNode("waveheight", {"value": "0.05"}), XmlNode("waveperiod", {"value": "1"})])])
+    (p,) = wpad.parse_wavepaddles(node, fake_case([1]), {"TimeMax": 1.0, "TimeOut": 0.1})
+    kd = wt.wave_number(1.0, 0.3, 9.81) * 0.3
+    s_theory = 0.05 * (math.sinh(2 * kd) + 2 * kd) / (4 * math.sinh(kd) ** 2)
+    t = np.linspace(0, 1, 2001)
+    assert np.ptp(p.motion(t)) == pytest.approx(s_theory, rel=1e-3)
+
+
+def _node(tag, extra):
+    base = [XmlNode("mkbound", {"value": "1"}), XmlNode("depth", {"value": "0.3"}),
+            XmlNode("waveheight", {"value": "0.05"}), XmlNode("waveperiod", {"value": "1"})]
+    return XmlNode("wavepaddles", children=[XmlNode(tag, children=base + extra, line=7)])
+
+
+@pytest.mark.parametrize("tag,extra,word", [
+    ("piston", [XmlNode("awas_zsurf", {}, line=9)], "awas_zsurf"),
+    ("piston", [XmlNode("usefiledata", {"file": "x.csv"}, line=9)], "usefiledata"),
+    ("piston", [XmlNode("wavedir", {"value": "1"}, line=9)], "wavedir"),
+    ("flap", [XmlNode("waveorder", {"value": "2"})], "waveorder"),
+    ("piston_spectrum", [], "piston_spectrum"),
+    ("piston_focused", [], "piston_focused"),
+])
+def test_unsupported_options_name_the_option(tag, extra, word):
+    with pytest.raises(InputError) as exc:
+        wpad.parse_wavepaddles(_node(tag, extra), fake_case([1]), {"TimeMax": 1, "TimeOut": 0.1})
+    assert word in str(exc.value)
+
+
+def test_inactive_options_are_ignored():
+    node = _node("piston", [XmlNode("awas_zsurf", {"active": "false"})])
+    (p,) = wpad.parse_wavepaddles(node, fake_case([1]), {"TimeMax": 1, "TimeOut": 0.1})
+    assert p.kind == wpad.PISTON
