@@ -88,6 +88,7 @@ from .io.case import open_checked
 from .io.part import PART_FORMAT
 from .neighbours import grid_box
 from .physics.motion import Motion, parse_motion
+from .physics.wave_tank import wave_tank
 from .domain import simulation_domain
 from .physics.periodic import periodic_axes, periodic_setup
 from .physics.viscosity_laminar_sps import sps_constants
@@ -99,16 +100,16 @@ from .state import (FAIL_NAMES, HALT_OUTPUT, HALT_TMAX, I_DTMIN_ADJ, I_EXCL_MOV,
                     Derivatives, FMAX_SIZE, FMAX_SLOTS, Integrator, alloc_particles)
 
 # blocks of a case file and what the solver does with them
-HANDLED_BLOCKS = {"motion", "inout", "periodic", "shifting", "simulationdomain", "floatings"}
+HANDLED_BLOCKS = {"motion", "inout", "periodic", "shifting", "simulationdomain", "floatings",
+                  "wavepaddles", "damping", "gauges"}
 INFO_BLOCKS = {"initials": "applied by gencase to the initial particles",
-               "gauges": "not computed during the run (use measuretool on the parts)",
                "normals": "used only by mDBC"}
 UNSUPPORTED_BLOCKS = {"floating": "floating bodies (a <floating> outside <floatings>)",
                       "chrono": "Chrono coupling", "moordyn": "MoorDyn moorings",
                       "moordynplus": "MoorDyn moorings", "mphase": "multiphase flow",
                       "multiphase": "multiphase flow", "nnewtonian": "multiphase flow",
-                      "wavepaddles": "wave paddles", "mlayerpistons": "multi-layer pistons",
-                      "relaxationzones": "relaxation zones", "damping": "damping zones",
+                      "mlayerpistons": "multi-layer pistons",
+                      "relaxationzones": "relaxation zones",
                       "accinputs": "external accelerations", "initialize": "run-time initialize",
                       "flexstrucs": "flexible structures", "vres": "variable resolution",
                       "inoutmesh": "inlet mesh data", "dsphchrono": "Chrono coupling"}
@@ -236,6 +237,8 @@ class Simulation:
         # the MPI domain decomposition (sphsolver.decomposition.attach) when run on ranks
         self.decomp = None
         self.motion_table = parse_motion(case.blocks.get("motion"), case.mk_blocks, self.tmax)
+        # wave paddles, damping zones, gauges (physics/wave_tank.py): None without them
+        self.waves = wave_tank(self, prm)
         self._build_consts()
         parts = case.particles
         self.n0 = int(parts["pos"].shape[0])
@@ -255,6 +258,7 @@ class Simulation:
         self.restart_attrs = None
         self.restart_path = None
         self.use_graph = wp.get_device(device).is_cuda and not self.has_inout \
+            and not (self.waves is not None and self.waves.needs_host_step) \
             and os.environ.get("FLUMESPH_NO_GRAPH", "") == ""
         # with inout: the device segments of the step as CUDA graphs (FLUMESPH_NO_GRAPH=1 or
         # FLUMESPH_NO_SEGMENT_GRAPH=1: without)
@@ -392,13 +396,12 @@ class Simulation:
             raise InputError(f"initial fluid density {rho[fl].min():.6g}..{rho[fl].max():.6g} "
                              f"is outside RhopOutMin..RhopOutMax = {c.rhopmin}..{c.rhopmax}",
                              valid="fix the case or the RhopOut limits")
-        if self.motion is not None:
+        if self.motion is not None or self.waves is not None:
             saved = self.tctl.numpy()
             tmp = saved.copy()
             tmp[T_DT] = 0.0
             self.tctl.assign(tmp)
-            self.motion.launch(self.capacity, self.tctl, self.ictl, self.p.pos, self.p.vel,
-                               self.p.type, self.p.mk)
+            self._motion()
             self.tctl.assign(saved)
         if self.has_inout:
             from .physics import inout
@@ -497,6 +500,8 @@ class Simulation:
         if self.motion is not None:
             self.motion.launch(self.capacity, self.tctl, self.ictl, self.p.pos, self.p.vel,
                                self.p.type, self.p.mk)
+        if self.waves is not None:
+            self.waves.after_motion(self)
 
     def _timed(self, name):
         """Phase timer hook (bench/solver_bench.py --kernels): a context manager per phase
@@ -544,6 +549,8 @@ class Simulation:
                           device=dev)
                 if self.floating is not None:
                     self.floating.launch(self, predictor=False)
+        if self.waves is not None:
+            self.waves.after_update(self)
         with tm("motion"):
             self._motion()
 
@@ -594,6 +601,8 @@ class Simulation:
             self._advance()
             self._divide_timed()
             self._finish()
+            if self.waves is not None:
+                self.waves.after_step(self)
             return
         tm = self._timed
         self._segment("advance", self._advance)
@@ -606,6 +615,8 @@ class Simulation:
             # t and dt do not change before finish_step: no second device read
             self.inout.update_buffer(self, self.grid, t_next)
         self._segment("finish", self._finish)
+        if self.waves is not None:
+            self.waves.after_step(self)
 
     def run_steps(self, count: int):
         if self.use_graph:
@@ -864,6 +875,10 @@ def run_case(outdir, case, device, overrides, stable=False, restart=None, quiet=
             f"{dec.cuts_np[1:-1].tolist()}, devices {comm.allgather(str(device))}")
     ctl = sim.decomp if sim.decomp is not None else sim    # the run loop's view
     sim.initialise()
+    if sim.waves is not None:       # savemotion files, gauges at the start time
+        sim.waves.start(sim, outdir, restart_from is not None)
+        for line in sim.waves.describe():
+            log(line)
     writer = concurrent.futures.ThreadPoolExecutor(max_workers=1)
     futures = []
     written = []

@@ -1,0 +1,95 @@
+"""The wave-tank blocks of a case in the time loop: wave paddles (:mod:`wave_paddle`), damping
+zones (:mod:`damping`) and gauges (:mod:`gauges`), from ``<special><wavepaddles>``,
+``<damping>`` and ``<gauges>``.
+
+Order within a step (DualSPHysics ``ComputeStep_Sym``/``_Ver`` and ``RunMotion``): particle
+update -> damping -> motion of ``<motion>`` -> wave paddles -> cell division -> t += dt ->
+gauges at the new t.  The paddles and damping are device kernels reading t and dt from the
+control words (no host synchronisation); the gauges read t on the host after each step, so
+a case with gauges runs its steps without a captured CUDA graph.
+"""
+
+from __future__ import annotations
+
+from ..errors import InputError
+from ..state import T_T
+from .damping import Damping, parse_damping
+from .gauges import Gauges, parse_gauges
+from .wave_paddle import WavePaddles, describe, parse_wavepaddles, write_savemotion
+
+BLOCKS = ("wavepaddles", "damping", "gauges")
+
+
+class WaveTank:
+    """Paddles, damping zones and gauges of one run (each None when the case has none)."""
+
+    def __init__(self, sim, prm):
+        case = sim.case
+        self.tmax = float(prm["TimeMax"])
+        paddles = parse_wavepaddles(case.blocks.get("wavepaddles"), case, prm)
+        zones = parse_damping(case.blocks.get("damping"))
+        gauges = parse_gauges(case.blocks.get("gauges"), sim.dim, sim.dp, sim.h,
+                              sim.mass_fluid, self.tmax, float(prm["TimeOut"]))
+        self.paddles = WavePaddles(paddles, sim.device) if paddles else None
+        self.damping = Damping(zones, sim.device) if zones else None
+        self.gauge_list = gauges
+        self.gauges = None
+
+    @property
+    def needs_host_step(self) -> bool:
+        """Whether the host works after every step (gauges)."""
+        return bool(self.gauge_list)
+
+    def start(self, sim, outdir, restart: bool):
+        """Writes the savemotion files and opens the gauge files (after ``initialise``);
+        measures the gauges due at the start time."""
+        if sim.decomp is not None and self.gauge_list:
+            raise InputError("gauges are not supported with MPI ranks",
+                             valid="run the case in one process, or remove <gauges>")
+        if self.paddles is not None and not restart:
+            for p in self.paddles.paddles:
+                write_savemotion(outdir, p)
+        if self.gauge_list:
+            self.gauges = Gauges(self.gauge_list, sim, outdir)
+            t = float(sim.tctl.numpy()[T_T])
+            self.gauges.start(t, restart)
+            self.gauges.after_step(sim, t)
+            self.gauges.flush()
+
+    def after_update(self, sim):
+        if self.damping is not None:
+            self.damping.launch(sim)
+
+    def after_motion(self, sim):
+        if self.paddles is not None:
+            self.paddles.launch(sim)
+
+    def after_step(self, sim):
+        if self.gauges is not None:
+            self.gauges.after_step(sim, float(sim.tctl.numpy()[T_T]))
+            self.gauges.flush()
+
+    def describe(self) -> list:
+        lines = []
+        if self.paddles is not None:
+            for k, p in enumerate(self.paddles.paddles):
+                lines.append(f"Wave paddle {k} (mkbound {p.mkbound}, mk {p.mk}):")
+                lines += ["  " + s for s in describe(p)]
+        if self.damping is not None:
+            lines += self.damping.describe()
+        if self.gauges is not None:
+            lines += self.gauges.describe()
+        return lines
+
+
+def wave_tank(sim, prm):
+    """A WaveTank when the case has any of its blocks, else None."""
+    if not any(b in sim.case.blocks for b in BLOCKS):
+        return None
+    tank = WaveTank(sim, prm)
+    if tank.paddles is None and tank.damping is None and not tank.gauge_list:
+        return None
+    return tank
+
+
+__all__ = ["WaveTank", "wave_tank", "BLOCKS"]
