@@ -114,3 +114,31 @@ def test_inactive_options_are_ignored():
     node = _node("piston", [XmlNode("awas_zsurf", {"active": "false"})])
     (p,) = wpad.parse_wavepaddles(node, fake_case([1]), {"TimeMax": 1, "TimeOut": 0.1})
     assert p.kind == wpad.PISTON
+
+
+def test_paddle_particles_move_as_in_dualsphysics():
+    """The piston and flap particles of DualSPHysics's run at t = 0.2 s (paddle_particles.csv:
+    float32 positions) are where the paddle motion puts them (the flap's sense of rotation and
+    axis included)."""
+    node = wavepaddles_node(os.path.join(DATA, "Paddles2D_Def.xml"))
+    paddles = wpad.parse_wavepaddles(regular_only(node), fake_case(range(1, 6)),
+                                     {"TimeMax": 0.2, "TimeOut": 0.1})
+    path = os.path.join(DATA, "paddle_particles.csv")
+    t = float(open(path).readline().split("t = ")[-1].split(" s")[0])
+    d = np.loadtxt(path, delimiter=";", skiprows=2)
+    ranges = {1: (1124, 1213), 2: (1214, 1303), 3: (1304, 1393)}
+    moved = []
+    for p in paddles:
+        lo, hi = ranges[p.mkbound]
+        sel = (d[:, 0] >= lo) & (d[:, 0] <= hi)
+        x0 = np.column_stack([d[sel, 1], np.zeros(sel.sum()), d[sel, 2]])
+        if p.kind == wpad.PISTON:
+            x = x0 + p.direction * p.motion(t)
+        else:
+            a = float(p.motion(t))
+            r = x0 - p.axis0
+            x = p.axis0 + np.column_stack([r[:, 0] * math.cos(a) + r[:, 2] * math.sin(a),
+                                           r[:, 1], -r[:, 0] * math.sin(a) + r[:, 2] * math.cos(a)])
+        assert np.max(np.abs(x[:, [0, 2]] - d[sel][:, 3:5])) < 4e-7, p.mkbound
+        moved += [p.mkbound] if np.max(np.abs(d[sel][:, 3:5] - d[sel][:, 1:3])) > 1e-3 else []
+    assert moved == [2, 3]      # the first piston starts at 0.4 s
