@@ -26,10 +26,16 @@ class WaveTank:
     def __init__(self, sim, prm):
         case = sim.case
         self.tmax = float(prm["TimeMax"])
-        paddles = parse_wavepaddles(case.blocks.get("wavepaddles"), case, prm)
-        zones = parse_damping(case.blocks.get("damping"))
-        gauges = parse_gauges(case.blocks.get("gauges"), sim.dim, sim.dp, sim.h,
-                              sim.mass_fluid, self.tmax, float(prm["TimeOut"]))
+        try:
+            paddles = parse_wavepaddles(case.blocks.get("wavepaddles"), case, prm)
+            zones = parse_damping(case.blocks.get("damping"))
+            gauges = parse_gauges(case.blocks.get("gauges"), sim.dim, sim.dp, sim.h,
+                                  sim.mass_fluid, self.tmax, float(prm["TimeOut"]))
+        except InputError as exc:       # the lines are those of the case's XML
+            if exc.file is not None:
+                raise
+            raise InputError(exc.what, file=case.constants.get("source_xml"), line=exc.line,
+                             valid=exc.valid) from None
         self.paddles = WavePaddles(paddles, sim.device) if paddles else None
         self.damping = Damping(zones, sim.device) if zones else None
         self.gauge_list = gauges
