@@ -255,3 +255,24 @@ def test_gauge_unsupported_options_name_them(xml, word):
     with pytest.raises(InputError) as exc:
         gau.parse_gauges(parse_string(xml), 2, 0.01, 0.017, 0.1, 1.0, 0.1)
     assert word in str(exc.value)
+
+
+def test_generic_wave_tank_example(tmp_path):
+    """DualSPHysics's others/Variables GenericWaveTank.xml (second-order piston with AWAS and a
+    damping zone): gencase builds GenCase's particle count; sphsolver stops with exit 2 naming
+    <awas_zsurf> and its line; with AWAS off its paddle and damping zone are read."""
+    from sphsolver.cli import main as solver_main
+    xml = os.path.join(os.path.dirname(__file__), "..", "data", "dualsphysics", "examples",
+                       "others__Variables", "GenericWaveTank.xml")
+    assert gencase_main([xml, str(tmp_path), "--quiet"]) == 0
+    case = read_case(tmp_path / "GenericWaveTank.h5")
+    assert case.particles["pos"].shape[0] == 102780
+    assert solver_main([str(tmp_path), "--device", "cpu", "--quiet"]) == 2
+    log = open(tmp_path / "Run.out").read()
+    assert "awas_zsurf" in log and "GenericWaveTank" in log
+    piston = case.blocks["wavepaddles"].find("piston")
+    piston.find("awas_zsurf").attrib["active"] = "false"
+    (p,) = wpad.parse_wavepaddles(case.blocks["wavepaddles"], case, {"TimeMax": 10.0,
+                                                                      "TimeOut": 0.05})
+    assert p.order == 2 and p.amplitude2 != 0.0 and p.depth == pytest.approx(2.6)
+    assert len(dmp.parse_damping(case.blocks["damping"])) == 1
