@@ -276,3 +276,10 @@ def test_generic_wave_tank_example(tmp_path):
                                                                       "TimeOut": 0.05})
     assert p.order == 2 and p.amplitude2 != 0.0 and p.depth == pytest.approx(2.6)
     assert len(dmp.parse_damping(case.blocks["damping"])) == 1
+
+
+def test_wave_kernels_compile_for_cuda():
+    from test_cuda_compile import _compile
+    wp.init()
+    for m in (wpad.move_paddles.module, dmp.apply_damping.module, gau.measure.module):
+        assert _compile(m)
