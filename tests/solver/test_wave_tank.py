@@ -1,9 +1,9 @@
 """A small wave tank through gencase and sphsolver: piston and flap particles follow their
 motion X(t) / a(t) exactly, the gauges written during the run equal a brute-force evaluation
 of their definitions on the parts (physics/gauges.py), the damping zone reduces velocities as
-its formula says (physics/damping.py), and a restart with --stable continues bitwise (Verlet,
-the step after the restart not an Euler step: the paddle phase is a function of t and the
-gauge files are cut at the restart time and continued)."""
+its formula says (physics/damping.py), and a restart with --stable continues bitwise
+(Symplectic: the paddle phase is a function of t, the gauge files are cut at the restart time
+and continued)."""
 
 import math
 import os
@@ -77,8 +77,7 @@ TANK = """<?xml version="1.0" encoding="UTF-8" ?>
       </gauges>
     </special>
     <parameters>
-      <parameter key="StepAlgorithm" value="1" /><parameter key="VerletSteps" value="11" />
-      <parameter key="Kernel" value="2" />
+      <parameter key="StepAlgorithm" value="2" /><parameter key="Kernel" value="2" />
       <parameter key="Visco" value="0.01" /><parameter key="ViscoBoundFactor" value="0" />
       <parameter key="DensityDT" value="2" /><parameter key="TimeMax" value="0.16" />
       <parameter key="TimeOut" value="0.04" />
