@@ -198,13 +198,48 @@ def test_restart_continues_bitwise(tank):
     assert open(root / "run" / "GaugesSWL_S1.csv").read().splitlines() == full
 
 
-def test_damping_kernel_follows_its_formula():
-    node = parse_string("""<damping><dampingzone><limitmin x="1" y="0" z="0" />
-        <limitmax x="2" y="0" z="1" /><overlimit value="0.5" /><redumax value="30" />
-        <factorxyz x="1" y="0.5" z="2" /></dampingzone></damping>""")
-    (zone,) = dmp.parse_damping(node)
+def _plane_expect(pos):
+    nrm = np.array([1.0, 0.0, 1.0]) / math.sqrt(2)
+    s = (pos - [1, 0, 0]) @ nrm
+    length = math.sqrt(2)
+    inside = (s > 0) & (s <= length + 0.5)
+    return inside, np.minimum(s / length, 1.0)
+
+
+def _box_expect(pos):
+    # free inside [1,2]x[..]x[0,1]; full at [0.5,2.5]x[..]x[-0.5,1]: top inactive
+    x, z = pos[:, 0], pos[:, 2]
+    over = (x >= 0) & (x <= 3) & (z >= -1) & (z <= 1)
+    free = (x >= 1) & (x <= 2) & (z >= 0) & (z <= 1)
+    inner = (x >= 0.5) & (x <= 2.5) & (z >= -0.5) & (z <= 1)
+    f = np.maximum.reduce([(x - 2) / 0.5, (1 - x) / 0.5, (0 - z) / 0.5, np.zeros_like(x)])
+    return over & ~free, np.where(inner, f, 1.0)
+
+
+def _cylinder_expect(pos):
+    r = np.hypot(pos[:, 0] - 1.5, pos[:, 2] - 0.5)     # axis along y through (1.5, *, 0.5)
+    s = r - 0.4
+    return (s > 0) & (s <= 0.6 + 0.5), np.minimum(s / 0.6, 1.0)
+
+
+@pytest.mark.parametrize("xml,expect", [
+    ("""<damping><dampingzone><limitmin x="1" y="0" z="0" /><limitmax x="2" y="0" z="1" />
+        <overlimit value="0.5" /><redumax value="30" /><factorxyz x="1" y="0.5" z="2" />
+        </dampingzone></damping>""", _plane_expect),
+    ("""<damping><dampingbox><directions value="all,-top" />
+        <limitmin><pointini x="1" y="-1" z="0" /><pointend x="2" y="1" z="1" /></limitmin>
+        <limitmax><pointini x="0.5" y="-1" z="-0.5" /><pointend x="2.5" y="1" z="1.5" /></limitmax>
+        <overlimit value="0.5" /><redumax value="30" /><factorxyz x="1" y="0.5" z="2" />
+        </dampingbox></damping>""", _box_expect),
+    ("""<damping><dampingcylinder><point1 x="1.5" y="0" z="0.5" /><point2 x="1.5" y="1" z="0.5" />
+        <limitmin radius="0.4" /><limitmax radius="1.0" /><overlimit value="0.5" />
+        <redumax value="30" /><factorxyz x="1" y="0.5" z="2" /></dampingcylinder></damping>""",
+     _cylinder_expect),
+])
+def test_damping_kernel_follows_its_formula(xml, expect):
+    (zone,) = dmp.parse_damping(parse_string(xml))
     rng = np.random.default_rng(3)
-    n = 400
+    n = 600
     pos = np.column_stack([rng.uniform(0, 3, n), np.zeros(n), rng.uniform(-1, 2, n)])
     vel = rng.normal(size=(n, 3)).astype(np.float32)
     ptype = np.full(n, 3, np.uint8)
@@ -221,20 +256,21 @@ def test_damping_kernel_follows_its_formula():
     sim.p.type = wp.array(ptype, dtype=wp.uint8, device="cpu")
     d.launch(sim)
     out = sim.p.vel.numpy()
-    nrm = np.array([1.0, 0.0, 1.0]) / math.sqrt(2)
-    s = (pos - [1, 0, 0]) @ nrm
-    length = math.sqrt(2)
-    inside = (s > 0) & (s <= length + 0.5) & (ptype == 3)
-    f = np.minimum(s / length, 1.0)
+    inside, f = expect(pos)
+    inside &= ptype == 3
     beta = dt * f * f * 30
     fac = np.maximum(1 - beta[:, None] * np.array([1, 0.5, 2]), 0)
-    expect = np.where(inside[:, None], fac * vel, vel)
+    want = np.where(inside[:, None], fac * vel, vel)
     assert inside.sum() > 50 and (~inside).sum() > 50
-    assert np.allclose(out, expect, rtol=1e-6, atol=1e-7)
+    assert np.allclose(out, want, rtol=1e-6, atol=1e-7)
+    assert d.describe()
 
 
 @pytest.mark.parametrize("xml,word", [
-    ("<damping><dampingbox /></damping>", "dampingbox"),
+    ("<damping><dampingring /></damping>", "dampingring"),
+    ("<damping><dampingbox><directions value='all,-up' /><limitmin><pointini x='1' y='0' z='0'/>"
+     "<pointend x='2' y='0' z='1'/></limitmin><limitmax><pointini x='0' y='0' z='0'/>"
+     "<pointend x='3' y='0' z='1'/></limitmax></dampingbox></damping>", "up"),
     ("<damping><dampingzone><limitmin x='0' y='0' z='0'/><limitmax x='1' y='0' z='0'/>"
      "<overlimit value='1'/><colour value='1'/></dampingzone></damping>", "colour"),
 ])
