@@ -15,19 +15,36 @@ import numpy as np
 
 from sphsolver.errors import InputError, closest_name
 
-from . import meshes, shapes
-from .grid import flood
+from . import dpctes, extrude, meshes, shapes
+from .grid import FREE_COVERED, flood
 
 COMMON_ATTRS = {"comment", "units_comment", "if"}
+# GenCase reads x, y and z of these without a default ("Attribute 'z' is missing"); of
+# <drawscale> and <drawmove> it does not require them
+XYZ_REQUIRED = {"point", "size", "endpoint", "move", "scale", "extrude", "setlinebegin",
+                "drawpoint"}
 XYZ_TAGS = {"point", "size", "endpoint", "move", "scale", "extrude", "drawscale", "drawmove",
             "direction", "setlinebegin", "drawlineto", "drawpoint"}
 
 
-class Ctx:
-    """Where a command came from (for messages)."""
+def warn_unused_attributes(file, node, allowed, warn):
+    """GenCase ignores the attributes it does not read (``name`` on <setmkfluid>, ``cmt`` on
+    <drawbox>, ``mask`` on <drawsphere>): each one is named in a warning, nothing more.
+    '_name' and 'name0' (a disabled copy of an attribute) are GenCase's ways of switching an
+    attribute off: silently ignored."""
+    for k in node.attrib:
+        if k.startswith("_") or k in allowed or k.rstrip("0123456789") in allowed:
+            continue
+        warn(f"{file}:{node.line}: attribute '{k}' of <{node.tag}> is not used (GenCase "
+             f"ignores it; {closest_name(k, allowed)})")
 
-    def __init__(self, file):
-        self.file = file
+
+def missing_attribute(file, node, key):
+    """The error for an attribute GenCase requires; names a misspelt copy of it if given."""
+    near = [k for k in node.attrib if closest_name(k, [key]).startswith("did you mean")]
+    given = f" (the attribute '{near[0]}' given is not '{key}')" if near else ""
+    return InputError(f"<{node.tag}> needs the attribute '{key}'{given}", file=file,
+                      line=node.line, valid=f'write <{node.tag} {key}="..." />')
 
 
 class Interpreter:
@@ -53,6 +70,8 @@ class Interpreter:
         self.nextbound = False
         self.nextfluid = False
         self.linebegin = None
+        self.dpctes = dpctes.defaults()      # <setdpctes> constants
+        self.dpctes_saved = []
         self.depth = 0
         self.used_mk = {}      # mk -> (kind, number)
         self.free_points = []  # (pos (N,3), mk) drawn off the lattice
@@ -70,8 +89,7 @@ class Interpreter:
         if key in node.attrib:
             return self.vars.substitute(node.attrib[key], self.file, node.line)
         if required:
-            raise self.err(node, f"<{node.tag}> needs the attribute '{key}'",
-                           f'write <{node.tag} {key}="..." />')
+            raise missing_attribute(self.file, node, key)
         return default
 
     def num(self, node, key, default=None, required=False):
@@ -96,14 +114,7 @@ class Interpreter:
         raise self.err(node, f"<{node.tag} {key}='{v}'>: not a boolean", "true or false")
 
     def check_attrs(self, node, allowed):
-        for k in node.attrib:
-            # '_name' and 'name0' (a disabled copy of an attribute) are GenCase's ways of
-            # switching an attribute off; GenCase ignores them
-            if k in COMMON_ATTRS or k.startswith("_") or k in allowed \
-                    or k.rstrip("0123456789") in allowed:
-                continue
-            raise self.err(node, f"unknown attribute '{k}' of <{node.tag}>",
-                           closest_name(k, set(allowed) | COMMON_ATTRS))
+        warn_unused_attributes(self.file, node, set(allowed) | COMMON_ATTRS, self.warn)
 
     def check_children(self, node, allowed):
         for c in node.children:
@@ -114,7 +125,8 @@ class Interpreter:
     def xyz(self, node, default=0.0, keys=("x", "y", "z")):
         if node.tag in XYZ_TAGS:
             self.check_attrs(node, set(keys))
-        return np.array([self.num(node, k, default) for k in keys], dtype=np.float64)
+        required = node.tag in XYZ_REQUIRED
+        return np.array([self.num(node, k, default, required) for k in keys], dtype=np.float64)
 
     def points(self, node, tag="point"):
         return [self.xyz(c) for c in node.children if c.tag == tag]
@@ -181,6 +193,8 @@ class Interpreter:
             r = fn(g)
             if r is not None:
                 g.paint(r[0], r[1], r[2], code)
+                if code and self.free_points:
+                    _drop_free_near(self, g, *r)
         self.after_draw()
 
     def after_draw(self):
@@ -209,11 +223,13 @@ class Interpreter:
                            "yet (no particles would be made for it)"
                            + (f": {why}" if why else ""),
                            "remove it, or switch it off by renaming it <_" + node.tag + ">")
+        dpctes.check_drawing(self, node)
         if self.freedraw and node.tag.startswith(("draw", "fill")) and node.tag not in FREE_OK:
             raise self.err(node, f"<{node.tag}> in free draw mode (<setfrdrawmode "
                            "auto=\"true\">) is not supported by this gencase",
                            "free draw mode supports drawbox, drawsphere, drawcylinder, "
-                           "drawpoint, drawpoints; switch it off before this command")
+                           "drawpoint, drawpoints, drawextrude; switch it off before this "
+                           "command")
         h(self, node)
 
 
@@ -229,13 +245,9 @@ NOT_BUILT_WHY = {
                   "(as in the template) is not documented",
     "setpattern": "how a <patterns> string maps onto the lattice (cell order, anchor) is not "
                   "documented",
-    "setdpctes": "GenCase's default widths (cteline, ctesphere, ...) and how they map onto "
-                 "the node rules found by the probes are not known",
-    "dpctessave": "goes with setdpctes", "dpctesload": "goes with setdpctes",
-    "dpctesreset": "goes with setdpctes",
     "clipdomain": _CLIP, "clipplane": _CLIP, "clipbox": _CLIP,
 }
-FREE_OK = {"drawbox", "drawsphere", "drawcylinder", "drawpoint", "drawpoints"}
+FREE_OK = {"drawbox", "drawsphere", "drawcylinder", "drawpoint", "drawpoints", "drawextrude"}
 # GenCase turns by -ang about the axis (right-hand rule reversed), 28_transforms
 ROT_SIGN = -1.0
 
@@ -427,7 +439,7 @@ def h_rotate(self, node):
     ang = self.num(node, "ang", 0.0)
     if str(self.attr(node, "anglesunits", "degrees")).startswith("rad"):
         ang = math.degrees(ang)
-    _apply(self, m3=_rot([self.num(node, k, 0.0) for k in "xyz"], ang))
+    _apply(self, m3=_rot([self.num(node, k, required=True) for k in "xyz"], ang))
 
 
 def h_rotateline(self, node):
@@ -459,6 +471,8 @@ def h_drawbox(self, node):
     self.check_attrs(node, {"objname"})
     self.check_children(node, {"boxfill", "point", "size", "endpoint", "layers"})
     bf = node.find("boxfill")
+    if bf is not None:
+        self.check_attrs(bf, set())
     text = bf.text if bf is not None else "solid"
     try:
         faces = shapes.parse_boxfill(text, None)
@@ -599,6 +613,37 @@ def _erase_under_free(self, fn):
             g.paint(r[0], r[1], r[2], 0)
 
 
+def _drop_free_near(self, g, lo, hi, mask):
+    """Lattice particles drawn after free ones remove the free particles closer than
+    extrude.FREE_MIN_DIST*dp to them (45_freedrawmode: the bottom rings of a cylinder
+    under a wall drawn later; 67_freedraw_over_fluid)."""
+    r2 = (extrude.FREE_MIN_DIST * g.dp) ** 2
+    full = np.broadcast_to(np.asarray(mask, dtype=bool), tuple(hi - lo + 1))
+    for n, (P, code) in enumerate(self.free_points):
+        if len(P) == 0:
+            continue
+        base = np.floor((P - g.origin) / g.dp - extrude.FREE_MIN_DIST).astype(np.int64)
+        drop = np.zeros(len(P), dtype=bool)
+        for off in np.ndindex(3, 3, 3):
+            k = base + np.array(off)
+            inside = np.all((k >= lo) & (k <= hi), axis=1)
+            near = inside & (((g.pos(k) - P) ** 2).sum(1) < r2)
+            kk = k[near] - lo
+            hit = np.zeros(len(P), dtype=bool)
+            hit[np.flatnonzero(near)] = full[kk[:, 0], kk[:, 1], kk[:, 2]]
+            drop |= hit
+        if drop.any():
+            self.free_points[n] = (P[~drop], code)
+
+
+def _add_round_free(self, P):
+    """Free particles of a sphere or cylinder: they empty the lattice nodes closer than
+    0.75 dp to them (mdbc__05_FlowCylinder: the fluid node at the centre, 0.975 dp from
+    the inner ring, stays), as those of a free-drawn extrusion."""
+    _erase_near_free(self, P, FREE_COVERED)
+    _add_free(self, P)
+
+
 def _add_free(self, P):
     if not self.drawpoints or self.kind == "void" or len(P) == 0:
         return
@@ -625,38 +670,8 @@ def h_drawsphere(self, node):
     for L in (layers or [0.0]) if self.keep_shapes else ():
         self.record(_sphere_triangles(c, r * scale + L * self.canvas.dp))
     if self.freedraw:
-        rr = r * scale
-        _erase_under_free(self, lambda g: _ball_mask(g, c, rr + 0.5 * g.dp))
-        return _free_sphere(self, c, rr)
+        return _free_sphere(self, c, r * scale)
     self.paint(lambda g: shapes.sphere_mask(g, c, r * scale, mode, layers))
-
-
-def _ball_mask(g, c, r):
-    rr = g.clip_range(g.index_floor(c - r) - 1, g.index_ceil(c + r) + 1)
-    if rr is None:
-        return None
-    lo, hi = rr
-    x, y, z = g.axes(lo, hi)
-    return lo, hi, (x - c[0]) ** 2 + (y - c[1]) ** 2 + (z - c[2]) ** 2 < r * r
-
-
-def _rod_mask(g, p1, p2, r):
-    lo_p, hi_p = np.minimum(p1, p2) - r, np.maximum(p1, p2) + r
-    rr = g.clip_range(g.index_floor(lo_p) - 1, g.index_ceil(hi_p) + 1)
-    if rr is None:
-        return None
-    lo, hi = rr
-    x, y, z = g.axes(lo, hi)
-    ax = p2 - p1
-    L = np.linalg.norm(ax)
-    u = ax / L
-    dx, dy, dz = x - p1[0], y - p1[1], z - p1[2]
-    sa = dx * u[0] + dy * u[1] + dz * u[2]
-    rad2 = dx * dx + dy * dy + dz * dz - sa * sa
-    m = (rad2 < r * r) & (sa >= -1e-9 * g.dp) & (sa <= L + 1e-9 * g.dp)
-    if g.n[1] == 1 and abs(u[1]) > 0.999:
-        m = rad2 < r * r          # 2-D: the circle in the plane
-    return lo, hi, np.broadcast_to(m, tuple(hi - lo + 1))
 
 
 def _inbox_mask(g, a, b):
@@ -696,7 +711,7 @@ def _free_sphere(self, c, r):
             th = np.pi * k / m
             pts.append(_ring(Rd * np.sin(th), R * np.cos(th) / dp, c / dp, frame) * dp)
     if pts:
-        _add_free(self, np.vstack(pts))
+        _add_round_free(self, np.vstack(pts))
 
 
 def _free_circles_2d(self, centre, r, nr):
@@ -705,15 +720,16 @@ def _free_circles_2d(self, centre, r, nr):
     dp = self.canvas.dp
     c2 = centre.copy()
     c2[1] = self.canvas.pmin[1]
-    fr = (np.array([1.0, 0, 0]), np.array([0, 0, 1.0]), np.array([0, 1.0, 0]))
+    fr = (np.array([0, 0, 1.0]), np.array([1.0, 0, 0]), np.array([0, 1.0, 0]))
     pts = [_ring(r * i / nr / dp, 0.0, c2 / dp, fr) * dp for i in range(1, nr + 1)]
     if pts:
-        _add_free(self, np.vstack(pts))
+        _add_round_free(self, np.vstack(pts))
 
 
 def _free_cylinder(self, p1, p2, r):
     """Free draw mode cylinder: rings at i*dp (i = 1..r/dp) on every level j*dp above p1
-    (j = 1..L/dp), as 45_freedrawmode."""
+    (j = 0..L/dp; 67_freedraw_over_fluid, and 45_freedrawmode where a wall drawn later on
+    the lattice takes the place of the bottom level)."""
     dp = self.canvas.dp
     axis = p2 - p1
     L = np.linalg.norm(axis)
@@ -731,11 +747,11 @@ def _free_cylinder(self, p1, p2, r):
         # a 2-D case: the cylinder across the x-z plane is its circles in that plane
         _free_circles_2d(self, p1, r, nr)
         return
-    for j in range(1, nl + 1):
+    for j in range(0, nl + 1):
         for i in range(1, nr + 1):
             pts.append(_ring(r * i / nr / dp, L * j / nl / dp, p1 / dp, (u, v, w)) * dp)
     if pts:
-        _add_free(self, np.vstack(pts))
+        _add_round_free(self, np.vstack(pts))
 
 
 def _mask_bits(self, node):
@@ -767,7 +783,6 @@ def h_drawcylinder(self, node):
     for L in (layers or [0.0]) if self.keep_shapes else ():
         self.record(_cylinder_triangles(p[0], p[1], r + L * self.canvas.dp, mask))
     if self.freedraw:
-        _erase_under_free(self, lambda g: _rod_mask(g, p[0], p[1], r + 0.5 * g.dp))
         return _free_cylinder(self, p[0], p[1], r)
     self.paint(lambda g: shapes.cylinder_mask(g, p[0], p[1], r, mode, mask, layers))
 
@@ -790,10 +805,9 @@ def h_drawpoints(self, node):
 
 
 def _lines(self, pts):
-    def fn(g):
-        allp = np.vstack([shapes.line_points(g, a, b) for a, b in zip(pts[:-1], pts[1:])])
-        return shapes.points_mask(g, allp)
-    self.paint(fn)
+    cte = self.dpctes["cteline"]
+    self.paint(lambda g: shapes.union([shapes.segment_mask(g, a, b, cte)
+                                       for a, b in zip(pts[:-1], pts[1:])]))
 
 
 def h_drawline(self, node):
@@ -1008,51 +1022,50 @@ def h_drawextrude(self, node):
     if ex is None:
         raise self.err(node, "<drawextrude> needs <extrude x= y= z= />", "the extrusion vector")
     v = self.transform(self.xyz(ex))[0] - self.transform(np.zeros(3))[0]
+    if "closed" not in node.attrib:           # GenCase reads it without a default
+        raise missing_attribute(self.file, node, "closed")
     closed = self.boolean(node, "closed", False)
     layers = self.layers(node) or [0.0]
     dp = self.canvas.dp
+    if self.freedraw:
+        if self.canvas.dim == 2:
+            raise self.err(node, "<drawextrude> in free draw mode in a 2-D case is not "
+                           "supported by this gencase (GenCase's spacing of its particles "
+                           "along the section there is not the 3-D rule)",
+                           "draw it on the lattice (<setfrdrawmode auto=\"false\">)")
+        if layers != [0.0]:
+            raise self.err(node.find("layers"), "<layers> of <drawextrude> in free draw mode "
+                           "is not supported by this gencase (GenCase draws the offset "
+                           "layers as trapezoids and stops on sharp ones: \"Quad is a "
+                           "rhomboid too sharp for FreeDrawMode\")",
+                           "draw the layers on the lattice (<setfrdrawmode auto=\"false\">)")
+        P, every = extrude.free_points(p, v, closed, dp)
+        _erase_near_free(self, every, 0)
+        _erase_near_free(self, P, FREE_COVERED)
+        return _add_free(self, P)
     vn = v / np.linalg.norm(v)
     tris = []
     for L in layers:
-        q = _offset_polyline(p, vn, L * dp, closed)
-        segs = list(zip(q[:-1], q[1:])) + ([(q[-1], q[0])] if closed else [])
-        for a, b in segs:
-            tris += [np.array([a, b, b + v]), np.array([a, b + v, a + v])]
+        tris += extrude.surface_triangles(extrude.offset_polyline(p, vn, L * dp, closed), v,
+                                          closed)
     _surface(self, tris)
 
 
-def _offset_polyline(p, vn, dist, closed):
-    """The polyline p offset by dist along its in-plane normals (cross(edge, vn)), with
-    mitred corners (21_extrude: the layers of an extrusion meet at the corners)."""
-    p = np.asarray(p, dtype=np.float64)
-    if dist == 0:
-        return p
-    n = len(p)
-    segs = [(i, (i + 1) % n) for i in range(n if closed else n - 1)]
-    normals = []
-    for i, j in segs:
-        e = p[j] - p[i]
-        nr = np.cross(e, vn)
-        nn = np.linalg.norm(nr)
-        normals.append(nr / nn if nn > 0 else np.zeros(3))
-    out = []
-    for k in range(n):
-        inc = [s for s, (i, j) in enumerate(segs) if j == k]
-        outg = [s for s, (i, j) in enumerate(segs) if i == k]
-        ns = [normals[s] for s in inc + outg]
-        if len(ns) == 1:
-            out.append(p[k] + dist * ns[0])
-            continue
-        a, b = ns[0], ns[1]
-        m = a + b
-        mm = np.linalg.norm(m)
-        if mm < 1e-12:
-            out.append(p[k] + dist * a)
-            continue
-        m = m / mm
-        cosang = float(m @ a)
-        out.append(p[k] + dist * m / max(cosang, 1e-6))
-    return np.array(out)
+def _erase_near_free(self, P, code):
+    """Sets the lattice nodes closer than extrude.FREE_MIN_DIST*dp to the free particles P
+    to code: 0 (void) for every point drawn, then grid.FREE_COVERED for the points kept,
+    whose nodes have no particle of their own but end the fluid column under them as a
+    lid (64_extrude_freedraw)."""
+    if not self.drawpoints or self.kind == "void" or len(P) == 0:
+        return
+    for g in self.canvas.all_grids() or self.grids():
+        base = np.floor((P - g.origin) / g.dp - extrude.FREE_MIN_DIST).astype(np.int64)
+        r2 = (extrude.FREE_MIN_DIST * g.dp) ** 2
+        for off in np.ndindex(3, 3, 3):
+            k = base + np.array(off)
+            hit = (((g.pos(k) - P) ** 2).sum(1) < r2) & np.all((k >= 0) & (k < g.n), axis=1)
+            k = k[hit]
+            g.codes[k[:, 0], k[:, 1], k[:, 2]] = code
 
 
 def h_drawfilestl(self, node):
@@ -1067,21 +1080,25 @@ def h_drawfilevtk(self, node):
     _drawmesh(self, node, "vtk")
 
 
-def _int_list(self, node, key):
-    """'0-3' / '4,8,6,9' / '40-42,49': the integers of a list of numbers and ranges."""
-    text = str(self.attr(node, key, "")).replace(" ", "")
+def int_list(text, file, node, key):
+    """'0-3' / '4,8,6,9' / '40-42,49': the integers of a list of numbers and ranges (GenCase's
+    form of an mk list, e.g. <floating mkbound="51-68">), in the order written."""
+    text = str(text).replace(" ", "")
     out = []
     for tok in text.split(","):
-        tok = tok.strip()
         if not tok:
             continue
         a, dash, b = tok.partition("-")
         if not a.isdigit() or (dash and (not b.isdigit() or int(b) < int(a))):
-            raise self.err(node, f"<{node.tag} {key}='{text}'>: '{tok}' is not a number or "
-                           "a range", "non-negative numbers and ranges joined by commas, "
-                           "e.g. \"0-3,7\"")
+            raise InputError(f"<{node.tag} {key}='{text}'>: '{tok}' is not a number or a "
+                             "range", file=file, line=node.line, valid="non-negative numbers "
+                             "and ranges joined by commas, e.g. \"0-3,7\"")
         out += list(range(int(a), int(b) + 1)) if b else [int(a)]
     return out
+
+
+def _int_list(self, node, key):
+    return int_list(self.attr(node, key, ""), self.file, node, key)
 
 
 def h_drawfilevtm(self, node):
@@ -1360,6 +1377,8 @@ def shapes_rot(axis, ang):
 # --------------------------------------------------------------- fills
 def _modefill(self, node):
     c = node.find("modefill")
+    if c is not None:
+        self.check_attrs(c, set())
     text = c.text if c is not None else "void"
     kinds = set()
     for tok in text.replace(" ", "").lower().split("|"):
@@ -1379,7 +1398,7 @@ def _allowed(self, codes, kinds):
     if "fluid" in kinds:
         m |= (codes >= 1) & (codes <= fc)
     if "bound" in kinds:
-        m |= codes > fc
+        m |= (codes > fc) & (codes != FREE_COVERED)
     return m
 
 
@@ -1761,8 +1780,7 @@ HANDLERS = {
     "drawfigure": NOT_BUILT, "fillprism": h_fillprism, "fillfigure": NOT_BUILT,
     "redrawnearbox": h_redrawnearbox, "setpattern": NOT_BUILT, "drawrotate": NOT_BUILT,
     "rotateadv": h_rotateadv, "rotateaxis": NOT_BUILT, "movecenter": NOT_BUILT,
-    "setdpctes": NOT_BUILT, "dpctessave": NOT_BUILT, "dpctesload": NOT_BUILT,
-    "dpctesreset": NOT_BUILT, "mksave": h_mksave, "mkload": h_mkload,
+    **dpctes.HANDLERS, "mksave": h_mksave, "mkload": h_mkload,
     "statesave": h_statesave, "stateload": h_stateload, "varssave": h_varssave,
     "varsload": h_varsload, "clipreset": h_ignore, "clipdomain": NOT_BUILT,
     "clipplane": NOT_BUILT, "clipbox": NOT_BUILT, "setmkbackvoid": NOT_BUILT, "setmkbackfluid": NOT_BUILT,
