@@ -142,6 +142,10 @@ class CaseRun:
             self._attach_ranks()
         self.ctl = sim.decomp if sim.decomp is not None else sim    # the run loop's view
         sim.initialise()
+        if sim.waves is not None:       # savemotion files, gauges at the start time
+            sim.waves.start(sim, self.outdir, self.restart_from is not None)
+            for line in sim.waves.describe():
+                log(line)
         written = parts_before(self.folder, part_idx) if self.restart_from is not None else []
         self.parts = PartWriter(sim, self.ctl, self.case.name, self.folder, log, self.wall0,
                                 part_idx, written)

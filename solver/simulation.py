@@ -27,6 +27,7 @@ from .neighbours import grid_box
 from .physics.boundary_mdbc import (case_normals_by_idp, check_mdbc, launch_correction,
                                     launch_rotation, make_correction)
 from .physics.motion import Motion, parse_motion
+from .physics.wave_tank import wave_tank
 from .physics.periodic import periodic_axes, periodic_setup
 from .physics.viscosity_laminar_sps import sps_constants
 from .state import (FAIL_NAMES, I_FAIL, I_FAIL_IDP, I_FAIL_WHAT, I_HALT, I_NEXT_IDP, I_NP,
@@ -75,6 +76,8 @@ class Simulation:
         self.decomp = None
         self.motion_table = parse_motion(case.blocks.get("motion"), case.mk_blocks, self.tmax)
         self._set_mdbc()
+        # wave paddles, damping zones, gauges (physics/wave_tank.py): None without them
+        self.waves = wave_tank(self, prm)
         self._build_consts()
         self.fast_math = _fast_math(device)
         self._place_initial_particles()
@@ -173,7 +176,8 @@ class Simulation:
         of the step (FLUMESPH_NO_GRAPH=1 or FLUMESPH_NO_SEGMENT_GRAPH=1: without)."""
         cuda = wp.get_device(self.device).is_cuda
         no_graph = os.environ.get("FLUMESPH_NO_GRAPH", "") != ""
-        self.use_graph = cuda and not self.has_inout and not no_graph
+        host_step = self.waves is not None and self.waves.needs_host_step
+        self.use_graph = cuda and not self.has_inout and not host_step and not no_graph
         self.use_seg_graph = cuda and self.has_inout and not no_graph \
             and os.environ.get("FLUMESPH_NO_SEGMENT_GRAPH", "") == ""
 
@@ -312,13 +316,12 @@ class Simulation:
             raise InputError(f"initial fluid density {rho[fl].min():.6g}..{rho[fl].max():.6g} "
                              f"is outside RhopOutMin..RhopOutMax = {c.rhopmin}..{c.rhopmax}",
                              valid="fix the case or the RhopOut limits")
-        if self.motion is not None:
-            saved = self.tctl.numpy()
+        if self.motion is not None or self.waves is not None:
+            saved = self.tctl.numpy().copy()    # numpy() of a CPU array is a view
             tmp = saved.copy()
             tmp[T_DT] = 0.0
             self.tctl.assign(tmp)
-            self.motion.launch(self.capacity, self.tctl, self.ictl, self.p.pos, self.p.vel,
-                               self.p.type, self.p.mk)
+            self._motion()
             self.tctl.assign(saved)
         if self.has_inout:
             from .physics import inout
@@ -425,6 +428,8 @@ class Simulation:
                                self.p.type, self.p.mk)
             if self.mdbc:
                 launch_rotation(self)
+        if self.waves is not None:
+            self.waves.after_motion(self)
 
     def _timed(self, name):
         """Phase timer hook (bench/solver_bench.py --kernels): a context manager per phase
@@ -472,6 +477,8 @@ class Simulation:
                           device=dev)
                 if self.floating is not None:
                     self.floating.launch(self, predictor=False)
+        if self.waves is not None:
+            self.waves.after_update(self)
         with tm("motion"):
             self._motion()
 
@@ -522,6 +529,8 @@ class Simulation:
             self._advance()
             self._divide_timed()
             self._finish()
+            if self.waves is not None:
+                self.waves.after_step(self)
             return
         tm = self._timed
         self._segment("advance", self._advance)
@@ -534,6 +543,8 @@ class Simulation:
             # t and dt do not change before finish_step: no second device read
             self.inout.update_buffer(self, self.grid, t_next)
         self._segment("finish", self._finish)
+        if self.waves is not None:
+            self.waves.after_step(self)
 
     def run_steps(self, count: int):
         if self.use_graph:
