@@ -404,6 +404,8 @@ class Simulation:
             from .physics import inout
             self.inout = inout.setup(self)
         self.divide()
+        if self.inout is not None:
+            self.inout.initial_values(self, self.grid)
         self.check_failure()
 
     def grow(self, capacity: int):

@@ -860,6 +860,9 @@ class InactiveHook:
     def update_buffer(self, sim, grid, t_next):
         return None
 
+    def initial_values(self, sim, grid):
+        return None
+
     def summary(self) -> dict:
         return {}
 
@@ -875,10 +878,12 @@ class SolverHook:
                                   domain=(sim.pointmin, sim.pointmax))
         self.verlet = not sim.symplectic
         self._prev_positions = None
+        self._restarted = False
         self.io.set_periodic(sim.images_np, sim.pointmin, sim.pointmax)
         restart = getattr(sim, "restart_attrs", None)
         if restart and f"{STATE_PREFIX}nzones" in restart:
             self.io.restore(restart, source=str(getattr(sim, "restart_path", "")))
+            self._restarted = True
             # the buffers are in the part; refresh the zone array
             n = sim.n()
             self._write_zone(self.io.zone_of_particles(sim.p.pos[:n].numpy(),
@@ -983,6 +988,15 @@ class SolverHook:
         order = np.argsort(idp)
         self._prev_positions = (idp[order], sim.p.pos[:n].numpy()[sel][order],
                                 zone[sel][order])
+
+    def initial_values(self, sim, grid):
+        """After the first division: the buffers' velocity and density at the start time
+        (calculated zsurf, analytic and extrapolated values), as DualSPHysics sets them
+        before its first step (``InOutInit``); a restart keeps the part's values."""
+        if self._restarted:
+            return
+        from ..state import T_T
+        self.update_buffer(sim, grid, float(sim.tctl.numpy()[T_T]))
 
     def update_buffer(self, sim, grid, t_next):
         """After the division: buffer velocity/density (analytic, extrapolated)."""
