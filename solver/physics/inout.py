@@ -675,8 +675,6 @@ class InOut:
         if n == 0:
             return
         zone = self.assign_zones(pos, ptype, n)
-        if grid is not None:
-            self._calculated_zsurf(pos, ptype, grid, sorted_index)
         zs = self.zsurf_at(time)
         c0, c1, frac = [], [], []
         for z in self.zones:
@@ -753,21 +751,23 @@ class InOut:
                                     wp.zeros(g.shape[0], dtype=float, device=self.device))
         return self._gauge_cache[i]
 
-    def _calculated_zsurf(self, pos, ptype, grid, sorted_index):
-        """Water level in front of zones with a calculated zsurf (§8.3)."""
+    def measure_zsurf(self, pos, ptype, rho, grid, sorted_index=False):
+        """Water level in front of zones with a calculated zsurf (§8.3), from the particles
+        as they are: DualSPHysics measures it after the particle update and before the
+        inout step (``RunGaugeSystem`` then ``InOutComputeStep``), with the cell list of
+        the previous division, and the step and the buffer update use that level."""
         for i, z in enumerate(self.zones):
             if z.zsurf.mode != ZSURF_CALCULATED:
                 continue
             g, wg, out = self._gauge_arrays(i, z)
             wp.launch(gauge_kernel, dim=g.shape[0],
-                      inputs=[grid, 1 if sorted_index else 0, pos, ptype, wg, float(self.h),
-                              self.kernel, self.dim, float(self.mass / self.rho0),
+                      inputs=[grid, 1 if sorted_index else 0, pos, ptype, rho, wg,
+                              float(self.h), self.kernel, self.dim, float(self.mass),
                               self.w_images, int(self.w_images.shape[0]), self.w_dom[0],
                               self.w_dom[1], out],
                       device=self.device)
             self.zsurf_current[i] = surface_from_gauge(g[:, 2], out.numpy(),
-                                                       0.4 if self.dim == 2 else 0.5,
-                                                       z.zsurf.fit)
+                                                       0.4 if self.dim == 2 else 0.5)
 
     # ------------------------------------------------------------------ bookkeeping
     def end_interval(self):
@@ -941,6 +941,8 @@ class SolverHook:
         if self.io.needs_motion_constraint:
             host = self._host(n, ("pos", "type"))
             self._constrain(sim, host, n, dt)
+        P = sim.p
+        self.io.measure_zsurf(P.pos, P.type, P.rho, sim.grid)
         need = n + self.io.buffer_bound()
         if need > sim.capacity:
             sim.grow(self._capacity_for(need))       # keeps particles, flags and zones
@@ -996,6 +998,7 @@ class SolverHook:
         if self._restarted:
             return
         from ..state import T_T
+        self.io.measure_zsurf(sim.p.pos, sim.p.type, sim.p.rho, grid)
         self.update_buffer(sim, grid, float(sim.tctl.numpy()[T_T]))
 
     def update_buffer(self, sim, grid, t_next):
@@ -1038,21 +1041,24 @@ def _copy_buffer_kernel(zone: wp.array(dtype=wp.int32), n: int, vel: wp.array(dt
         rho2[i] = rho[i]
 
 
-def surface_from_gauge(z: np.ndarray, fill: np.ndarray, limit: float, fit: float) -> float:
-    """Free-surface level on a vertical gauge: the first crossing of ``fill`` below
-    ``limit`` above the first point at or above it (linear between the two points),
-    minus ``fit``.  No water: the gauge bottom; water over the whole gauge: its top."""
-    wet = fill >= limit
-    if not wet.any():
+def surface_from_gauge(z: np.ndarray, fill: np.ndarray, limit: float) -> float:
+    """Free-surface level on a vertical gauge of equally spaced points ``z`` (bottom up),
+    as DualSPHysics v5.4's mesh gauge finds it (``JGaugeMesh::CalculeCpuT``): going up,
+    the first point whose ``fill`` is below ``limit`` after one above it; the level lies
+    between the point before it and it, at the fraction (limit - f_a) / (f - f_a) of the
+    spacing, f_a being the last fill above the limit.  No point above the limit: the
+    gauge bottom; no crossing after one: the gauge top.  ``<zsurffit>`` is not applied
+    (v5.4 adds it only with its older gauge, JGaugeSwl)."""
+    above = fill > limit
+    if not above.any():
         return float(z[0])
-    k0 = int(np.argmax(wet))
-    dry = np.nonzero(~wet[k0:])[0]
-    if dry.size == 0:
-        return float(z[-1]) - fit
-    k = k0 + int(dry[0])
-    f0, f1 = fill[k - 1], fill[k]
-    t = (f0 - limit) / (f0 - f1) if f0 != f1 else 0.0
-    return float(z[k - 1] + t * (z[k] - z[k - 1])) - fit
+    k0 = int(np.argmax(above))
+    below = np.nonzero(fill[k0:] < limit)[0]
+    if below.size == 0:
+        return float(z[-1])
+    k = k0 + int(below[0])
+    f_a = fill[k0:k][above[k0:k]][-1]
+    return float(z[k - 1] + (z[1] - z[0]) * (limit - f_a) / (fill[k] - f_a))
 
 
 __all__ = ["InOut", "SolverHook", "InactiveHook", "setup", "StepResult", "pairs_within", "surface_from_gauge", "REASON_INOUT",

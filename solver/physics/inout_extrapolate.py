@@ -14,8 +14,9 @@
   ``|det A| >= determlimit``, Shepard when ``A11 > 0``, unchanged otherwise.  Accumulated
   in float64 (DualSPHysics ``extrapolatemode`` 3; the velocity rows use the gradient of
   each component, where the DualSPHysics 3-D code reuses the x-gradient for v_y).
-- :func:`gauge_kernel`: kernel-interpolated fill fraction ``sum m_b W / rho0`` of normal
-  fluid on the points of a vertical gauge (calculated zsurf).
+- :func:`gauge_kernel`: kernel-interpolated fill fraction ``sum (m_b / rho_b) W`` of all
+  fluid (normal and buffer particles) on the points of a vertical gauge (calculated zsurf;
+  DualSPHysics v5.4 ``JGaugeMesh::CalculeCpuT``, whose mass sum is this times m_f).
 - :func:`constrain_motion_kernel`: keeps only the displacement along n for buffer particles
   of zones whose particles move along the normal only (interpolated velocity).
 """
@@ -262,11 +263,12 @@ def extrapolate_kernel(grid: CellGrid, use_sorted_index: int, pos: wp.array(dtyp
 
 @wp.kernel
 def gauge_kernel(grid: CellGrid, use_sorted_index: int, pos: wp.array(dtype=wp.vec3d),
-                 ptype: wp.array(dtype=Any), points: wp.array(dtype=wp.vec3d), h: float,
-                 kernel: int, dim: int, volume: float, images: wp.array(dtype=wp.vec3d),
-                 nimg: int, dom_lo: wp.vec3d, dom_hi: wp.vec3d, out: wp.array(dtype=float)):
-    """out[k] = sum over normal fluid of V0 W(|x_k - x_b|), V0 = m_f / rho0 (periodic
-    images of the point included)."""
+                 ptype: wp.array(dtype=Any), rho: wp.array(dtype=float),
+                 points: wp.array(dtype=wp.vec3d), h: float, kernel: int, dim: int,
+                 mass: float, images: wp.array(dtype=wp.vec3d), nimg: int, dom_lo: wp.vec3d,
+                 dom_hi: wp.vec3d, out: wp.array(dtype=float)):
+    """out[k] = sum over fluid and buffer particles of (m_f / rho_b) W(|x_k - x_b|)
+    (dimensionless; periodic images of the point included)."""
     k = wp.tid()
     s = float(0.0)
     for im in range(nimg):
@@ -283,10 +285,10 @@ def gauge_kernel(grid: CellGrid, use_sorted_index: int, pos: wp.array(dtype=wp.v
                         j = kk
                         if use_sorted_index == 1:
                             j = grid.sorted_index[kk]
-                        if int(ptype[j]) != TYPE_FLUID:
+                        if int(ptype[j]) != TYPE_FLUID and int(ptype[j]) != TYPE_BUFFER:
                             continue
                         d = wp.vec3(p - pos[j])
-                        s += volume * kernel_w(wp.length(d), h, kernel, dim)
+                        s += mass / rho[j] * kernel_w(wp.length(d), h, kernel, dim)
     out[k] = s
 
 

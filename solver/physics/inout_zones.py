@@ -594,7 +594,7 @@ class ZsurfSpec:
     value: float = math.inf          # fixed value, or zsurf0 for calculated
     table: TimeTable | None = None
     zmin: float | None = None        # calculated: gauge bottom (None: zone bottom)
-    fit: float = 0.0                 # calculated: reduction of the measured level (m)
+    fit: float = 0.0                 # calculated: <zsurffit> (m), read, not applied (v5.4)
     remove: bool = False             # delete buffer/fluid particles above zsurf
     savevtk: bool = False
     line: int = 0

@@ -380,19 +380,21 @@ def test_calculated_zsurf_from_gauge():
     assert z.gauge_point[0] == pytest.approx(1.0 - 2 * io.h)
     assert z.zsurf.zmin == pytest.approx(DP) and z.gauge_top == pytest.approx(H)
     pos, vel, rho, typ = _device_arrays(p)
-    io.update_buffer(0.0, pos, vel, rho, typ, grid=_grid(pos, io.h), sorted_index=True)
-    # water up to the zone's top: the gauge never dries, level = its top - fit (dp/2)
-    assert io.zsurf_at(0.0)[0] == pytest.approx(H - DP / 2)
+    io.measure_zsurf(pos, typ, rho, _grid(pos, io.h), sorted_index=True)
+    # water up to the zone's top: the gauge never dries, level = its top (no zsurffit)
+    assert io.zsurf_at(0.0)[0] == pytest.approx(H)
     # lower water in front of the zone (top row z = 0.12): the 0.4 crossing of the fill
-    # fraction lies about dp/2 above the top row, minus the default fit dp/2
+    # fraction lies between the top row and dp above it
     low = ~((p["type"] == 3) & (p["pos"][:, 0] > 0.5) & (p["pos"][:, 2] > 0.12 + 1e-9))
     q = {k: v[low] for k, v in p.items()}
     pos, vel, rho, typ = _device_arrays(q)
-    io.update_buffer(0.0, pos, vel, rho, typ, grid=_grid(pos, io.h), sorted_index=True)
-    assert io.zsurf_at(0.0)[0] == pytest.approx(0.12, abs=0.5 * DP)
-    assert surface_from_gauge(np.arange(5.0), np.array([0.2, 1, 1, 0.5, 0]), 0.4, 0.0) == \
+    io.measure_zsurf(pos, typ, rho, _grid(pos, io.h), sorted_index=True)
+    assert 0.12 < io.zsurf_at(0.0)[0] < 0.12 + DP
+    # crossing between points 3 and 4, interpolated from the last fill above the limit
+    assert surface_from_gauge(np.arange(5.0), np.array([0.2, 1, 1, 0.5, 0]), 0.4) == \
         pytest.approx(3 + 0.1 / 0.5)
-    assert surface_from_gauge(np.arange(3.0), np.zeros(3), 0.4, 0.1) == 0.0
+    assert surface_from_gauge(np.arange(3.0), np.zeros(3), 0.4) == 0.0
+    assert surface_from_gauge(np.arange(3.0), np.ones(3), 0.4) == 2.0
 
 
 def _device_state(p, cap):
