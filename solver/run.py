@@ -15,10 +15,10 @@ failure, a nearly full exclusion log); every kernel of later steps in the batch 
 at once, so parts are written at exactly the first step with t >= output time, as
 DualSPHysics does.  Parts are written by a background thread.
 
-INOUT HOOK (open boundaries, ``solver/physics/inout.py``, PHYSICS.md section 8)
+INOUT HOOK (open boundaries, ``solver/physics/inout_hook.py``, PHYSICS.md section 8)
 --------------------------------------------------------------------------------
 Used only when the case has an ``inout`` block; then the step is not graph-captured and the
-module is imported lazily (``from .physics import inout``).  The module provides::
+module is imported lazily (``from .physics import inout_hook``).  The module provides::
 
     inout.setup(sim) -> obj            # once, after the initial particles are on the device
                                        # and before the first division; may call
@@ -401,8 +401,8 @@ class Simulation:
                                self.p.type, self.p.mk)
             self.tctl.assign(saved)
         if self.has_inout:
-            from .physics import inout
-            self.inout = inout.setup(self)
+            from .physics import inout_hook
+            self.inout = inout_hook.setup(self)
         self.divide()
         if self.inout is not None:
             self.inout.initial_values(self, self.grid)

@@ -23,7 +23,7 @@ module runs them:
 ``inout.step_device(time, arrays, n, next_idp) -> k``  (the same on the solver's Warp
     arrays: classification kernel, new particles' slots from an exclusive prefix sum of the
     creation flags, advanced refilling on the host every ``refillingrate`` steps; used by
-    the solver hook, :func:`setup` / :class:`SolverHook`)
+    the solver hook, :mod:`.inout_hook`)
 ``inout.update_buffer(time, pos, vel, rho, ptype, grid, sorted_index=False, also=())``
     (§8.4 step 5; call after the re-division, Warp arrays on the solver's device)
     zone of each buffer particle, analytic velocity/density, calculated zsurf from a gauge,
@@ -36,8 +36,8 @@ module runs them:
     the counters (per zone: created, removed, converted, totals and per output interval),
     the zone state needed to continue a run (next id, step count, calculated zsurf, flow
     factor) as part attributes, and the restore of that state from a part's attributes.
-``inout.summary()`` / ``inout.log_lines()``
-    counters for Run.json / lines for Run.out.
+``inout.summary()``
+    counters for Run.json.
 
 Bookkeeping: for every step, ``N_after = N_before + created - removed`` exactly; the solver
 adds its own exclusions (density, position, movement) so that at every part
@@ -61,17 +61,19 @@ Deviations from DualSPHysics v5.4 and limits (deliberate, documented):
 from __future__ import annotations
 
 import os
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 import warp as wp
 
 from ..errors import InputError
-from .inout_zones import (INPUT_CONVERT, INPUT_NONE, INPUT_REMOVE, REFILL_ADVANCED,
-                          REFILL_SIMPLE_FULL, RHO_CONSTANT, RHO_EXTRAPOLATED, RHO_HYDROSTATIC,
-                          VEL_EXTRAPOLATED, VEL_INTERPOLATED,
-                          ZSURF_CALCULATED, ZSURF_UNDEFINED, CaseGeometry, InOutConfig,
-                          flow_to_vel, parse_inout)
+from .inout_points import box_outside_distance_np, orthonormal_pair, pairs_within
+from .inout_reader import (INPUT_CONVERT, INPUT_NONE, INPUT_REMOVE, REFILL_ADVANCED,
+                           REFILL_SIMPLE_FULL, RHO_CONSTANT, RHO_EXTRAPOLATED, RHO_HYDROSTATIC,
+                           VEL_EXTRAPOLATED, VEL_INTERPOLATED, ZSURF_CALCULATED,
+                           ZSURF_UNDEFINED)
+from .inout_records import COUNTER_NAMES, Counters, InOutRecords
+from .inout_zones import CaseGeometry, InOutConfig, flow_to_vel, parse_inout
 from .inout_extrapolate import (C_CREATED, C_REM_INPUT, C_REM_OUT, C_REM_ZSURF, C_TO_BUFFER,
                                 C_TO_FLUID, NCOUNT, assign_zones_kernel, buffer_analytic_kernel,
                                 classify_kernel, constrain_motion_kernel, create_kernel,
@@ -81,61 +83,6 @@ from .inout_extrapolate import (C_CREATED, C_REM_INPUT, C_REM_OUT, C_REM_ZSURF, 
 TYPE_FLUID = 3
 TYPE_BUFFER = 4
 REASON_INOUT = 4              # /excluded reason "removed at an outlet / inout zone"
-STATE_PREFIX = "inout_"
-COUNTER_NAMES = ("created", "removed", "removed_outflow", "removed_input", "removed_zsurf",
-                 "to_buffer", "to_fluid")
-
-
-# ----------------------------------------------------------------------------------------
-# Vectorised geometry helpers (host)
-# ----------------------------------------------------------------------------------------
-
-def pairs_within(a: np.ndarray, b: np.ndarray, r: float):
-    """All pairs (i, j) with |a_i - b_j| < r (a: (na,k), b: (nb,k), k = 1..3), by cell
-    hashing and sorting: no loop over points.  Returns (i, j, dist)."""
-    a = np.asarray(a, dtype=np.float64)
-    b = np.asarray(b, dtype=np.float64)
-    if a.shape[0] == 0 or b.shape[0] == 0:
-        e = np.zeros(0, dtype=np.int64)
-        return e, e, np.zeros(0)
-    k = a.shape[1]
-    lo = np.minimum(a.min(axis=0), b.min(axis=0)) - r
-    ca = np.floor((a - lo) / r).astype(np.int64)
-    cb = np.floor((b - lo) / r).astype(np.int64)
-    dims = np.maximum(ca.max(axis=0), cb.max(axis=0)) + 3
-    strides = np.cumprod(np.concatenate([[1], dims[:-1]]))
-    kb = cb @ strides
-    order = np.argsort(kb, kind="stable")
-    kbs = kb[order]
-    ii, jj = [], []
-    offsets = np.array(np.meshgrid(*[[-1, 0, 1]] * k, indexing="ij")).reshape(k, -1).T
-    for off in offsets:                       # 3^k cell offsets, not a loop over points
-        key = (ca + off) @ strides
-        start = np.searchsorted(kbs, key, side="left")
-        end = np.searchsorted(kbs, key, side="right")
-        cnt = end - start
-        if not cnt.any():
-            continue
-        ia = np.repeat(np.arange(a.shape[0]), cnt)
-        first = np.repeat(start - np.concatenate([[0], np.cumsum(cnt)[:-1]]), cnt)
-        jb = order[first + np.arange(ia.size)]
-        ii.append(ia)
-        jj.append(jb)
-    if not ii:
-        e = np.zeros(0, dtype=np.int64)
-        return e, e, np.zeros(0)
-    ii = np.concatenate(ii)
-    jj = np.concatenate(jj)
-    d = np.linalg.norm(a[ii] - b[jj], axis=1)
-    keep = d < r
-    return ii[keep], jj[keep], d[keep]
-
-
-def box_outside_distance_np(pos, lo, hi):
-    below = np.where(pos < lo, lo - pos, 0.0)
-    above = np.where(pos > hi, pos - hi, 0.0)
-    d = np.where(np.isfinite(below), below, 0.0) + np.where(np.isfinite(above), above, 0.0)
-    return np.sqrt(np.sum(d * d, axis=-1))
 
 
 @dataclass
@@ -171,28 +118,9 @@ class StepResult:
         return int(self.counts["removed"].sum())
 
 
-@dataclass
-class _Counters:
-    nzones: int
-    total: dict = field(default_factory=dict)
-    interval: dict = field(default_factory=dict)
-
-    def __post_init__(self):
-        for name in COUNTER_NAMES:
-            self.total[name] = np.zeros(self.nzones, dtype=np.int64)
-            self.interval[name] = np.zeros(self.nzones, dtype=np.int64)
-
-    def add(self, counts: dict):
-        for name, v in counts.items():
-            self.total[name] += v
-            self.interval[name] += v
-
-    def reset_interval(self):
-        for name in COUNTER_NAMES:
-            self.interval[name][:] = 0
 
 
-class InOut:
+class InOut(InOutRecords):
     """Runs the inlet/outlet zones of a case (see the module docstring)."""
 
     def __init__(self, config: InOutConfig, geo: CaseGeometry, kernel: int = 2,
@@ -210,7 +138,7 @@ class InOut:
         self.hydro_k = float(geo.rho0 * abs(geo.gravity[2]) / geo.B)
         self.inv_gamma = 1.0 / geo.gamma
         self.nz = len(self.zones)
-        self.counters = _Counters(self.nz)
+        self.counters = Counters(self.nz)
         self.next_idp = 0
         self.nstep = 0
         self.start_count = 0
@@ -636,7 +564,6 @@ class InOut:
                 t = np.array([n[2], 0.0, -n[0]])
                 la, lb = (pp @ t)[:, None], (bpos @ t)[:, None]
             else:
-                from .inout_zones import orthonormal_pair
                 v2, v3 = orthonormal_pair(n)
                 la = np.stack([pp @ v2, pp @ v3], axis=1)
                 lb = np.stack([bpos @ v2, bpos @ v3], axis=1)
@@ -769,63 +696,6 @@ class InOut:
             self.zsurf_current[i] = surface_from_gauge(g[:, 2], out.numpy(),
                                                        0.4 if self.dim == 2 else 0.5)
 
-    # ------------------------------------------------------------------ bookkeeping
-    def end_interval(self):
-        """Start a new output interval (call after writing a part)."""
-        self.counters.reset_interval()
-
-    def part_attrs(self) -> dict:
-        """Counters and zone state as part attributes (arrays have one entry per zone)."""
-        a = {}
-        for name in COUNTER_NAMES:
-            a[f"{STATE_PREFIX}{name}_total"] = self.counters.total[name].copy()
-            a[f"{STATE_PREFIX}{name}_interval"] = self.counters.interval[name].copy()
-        a[f"{STATE_PREFIX}nzones"] = self.nz
-        a[f"{STATE_PREFIX}next_idp"] = int(self.next_idp)
-        a[f"{STATE_PREFIX}nstep"] = int(self.nstep)
-        a[f"{STATE_PREFIX}start_count"] = int(self.start_count)
-        a[f"{STATE_PREFIX}zsurf_current"] = np.asarray(self.zsurf_current, dtype=np.float64)
-        a[f"{STATE_PREFIX}flow_to_vel"] = np.array([z.velocity.flow_to_vel for z in self.zones])
-        return a
-
-    def restore(self, attrs: dict, source: str = ""):
-        """Continue from a part written with :meth:`part_attrs` (restart)."""
-        key = f"{STATE_PREFIX}nzones"
-        if key not in attrs:
-            raise InputError("the part holds no inlet/outlet state", file=source,
-                             valid="restart from a part written by a run with these zones")
-        if int(attrs[key]) != self.nz:
-            raise InputError(f"the part has {int(attrs[key])} inout zones, the case "
-                             f"{self.nz}", file=source, valid="the same case as the run")
-        for name in COUNTER_NAMES:
-            self.counters.total[name] = np.asarray(
-                attrs[f"{STATE_PREFIX}{name}_total"], dtype=np.int64).reshape(self.nz).copy()
-            self.counters.interval[name] = np.zeros(self.nz, dtype=np.int64)
-        self.next_idp = int(attrs[f"{STATE_PREFIX}next_idp"])
-        self.nstep = int(attrs[f"{STATE_PREFIX}nstep"])
-        self.start_count = int(attrs[f"{STATE_PREFIX}start_count"])
-        self.zsurf_current = np.asarray(attrs[f"{STATE_PREFIX}zsurf_current"],
-                                        dtype=np.float64).reshape(self.nz).copy()
-        ftv = np.asarray(attrs[f"{STATE_PREFIX}flow_to_vel"], dtype=np.float64).reshape(self.nz)
-        for z, f in zip(self.zones, ftv):
-            z.velocity.flow_to_vel = float(f)
-
-    def summary(self) -> dict:
-        """Counters for Run.json."""
-        return {"zones": [{"index": z.index, "line": z.line, "shape": z.shape,
-                           "behaviour": ["inlet", "outlet", "reverse", "unknown"][z.behaviour],
-                           **{name: int(self.counters.total[name][z.index])
-                              for name in COUNTER_NAMES}} for z in self.zones],
-                "created": int(self.counters.total["created"].sum()),
-                "removed": int(self.counters.total["removed"].sum()),
-                "start_count": int(self.start_count), "initial": dict(self.init_info)}
-
-    def log_lines(self, interval: bool = True) -> list:
-        """Lines for Run.out: per zone created/removed in the interval (or in total)."""
-        c = self.counters.interval if interval else self.counters.total
-        what = "interval" if interval else "total"
-        return [f"  InOut zone {z.index}: new {int(c['created'][z.index])}, out "
-                f"{int(c['removed'][z.index])} ({what})" for z in self.zones]
 
     def config_lines(self) -> list:
         lines = self.config.describe()
@@ -836,197 +706,6 @@ class InOut:
         return lines
 
 
-# ----------------------------------------------------------------------------------------
-# The solver's hook (solver/run.py docstring "INOUT HOOK")
-# ----------------------------------------------------------------------------------------
-
-def setup(sim):
-    """Build the zones of ``sim.case`` on ``sim.device`` and set up the buffers (hook of
-    ``Simulation.initialise``).  A restart (``sim.restart_attrs``: the attributes of the
-    part restarted from) restores the zone state instead of creating the initial buffers."""
-    node = sim.case.blocks.get("inout") if sim.case.blocks else None
-    if node is None or str(node.get("active", "true")).strip().lower() in ("false", "0"):
-        sim.log("inout: the <inout> block is inactive (active=\"false\"): no zones")
-        return InactiveHook()
-    return SolverHook(sim)
-
-
-class InactiveHook:
-    """The hook of a case whose <inout> block is switched off: does nothing."""
-
-    def step(self, sim, t_next, dt):
-        return None
-
-    def update_buffer(self, sim, grid, t_next):
-        return None
-
-    def initial_values(self, sim, grid):
-        return None
-
-    def summary(self) -> dict:
-        return {}
-
-
-class SolverHook:
-    """Adapter between :class:`InOut` and the solver's ``Simulation`` (see run.py)."""
-
-    def __init__(self, sim):
-        from ..state import I_NEXT_IDP, I_NP
-        self._I_NP, self._I_NEXT_IDP = I_NP, I_NEXT_IDP
-        self.sim = sim
-        self.io = InOut.from_case(sim.case, device=sim.device, kernel=int(sim.cfg.kernel),
-                                  domain=(sim.pointmin, sim.pointmax))
-        self.verlet = not sim.symplectic
-        self._prev_positions = None
-        self._restarted = False
-        self.io.set_periodic(sim.images_np, sim.pointmin, sim.pointmax)
-        restart = getattr(sim, "restart_attrs", None)
-        if restart and f"{STATE_PREFIX}nzones" in restart:
-            self.io.restore(restart, source=str(getattr(sim, "restart_path", "")))
-            self._restarted = True
-            # the buffers are in the part; refresh the zone array
-            n = sim.n()
-            self._write_zone(self.io.zone_of_particles(sim.p.pos[:n].numpy(),
-                                                       sim.p.type[:n].numpy()), 0, n)
-        elif restart:
-            raise InputError("the part restarted from holds no inlet/outlet state",
-                             file=str(getattr(sim, "restart_path", "")) or None,
-                             valid="a part written by a run with these inout zones")
-        else:
-            self._initial_buffers()
-        if self.io.needs_motion_constraint:
-            n = sim.n()
-            self.io.assign_zones(sim.p.pos, sim.p.type, n)
-            self._remember_positions(sim, n)
-        for line in self.io.config_lines():
-            sim.log(line)
-
-    # the solver's arrays -------------------------------------------------------------
-    def _host(self, n, names):
-        P = self.sim.p
-        return {k: getattr(P, k)[:n].numpy() for k in names}
-
-    def _write_zone(self, zone, start, stop):
-        if self.sim.p.zone is not None and stop > start:
-            self.sim.p.zone[start:stop].assign(np.asarray(zone, dtype=np.int32))
-
-    def _initial_buffers(self):
-        sim = self.sim
-        n = sim.n()
-        names = ("pos", "vel", "rho", "idp", "mk", "type")
-        parts = self._host(n, names)
-        out = self.io.initial_particles(parts)
-        m = out["pos"].shape[0]
-        if m > sim.capacity:
-            sim.grow(self._capacity_for(m))
-        sim.replace_particles(out)
-        self.io.next_idp = int(sim.ictl.numpy()[self._I_NEXT_IDP])
-        self._write_zone(self.io.zone_of_particles(out["pos"], out["type"]), 0, m)
-
-    def _capacity_for(self, m):
-        size = self.io.config.memory_resize[1] if self.sim.capacity > 1 else \
-            self.io.config.memory_resize[0]
-        nbuf = max(1, int(sum(z.points.shape[0] * z.layers for z in self.io.zones)))
-        return int(m + max(size, 1.0) * nbuf + 16)
-
-    # hook calls ----------------------------------------------------------------------
-    def step(self, sim, t_next, dt):
-        """After the particle update, before the division: create, remove, convert (on the
-        device, :meth:`InOut.step_device`)."""
-        # read once (step_device does not change ictl); a copy, as on the CPU device
-        # .numpy() is a view of the device array
-        ictl = sim.ictl.numpy().copy()
-        n = int(ictl[self._I_NP])
-        next_idp = int(ictl[self._I_NEXT_IDP])
-        if self.io.needs_motion_constraint:
-            host = self._host(n, ("pos", "type"))
-            self._constrain(sim, host, n, dt)
-        P = sim.p
-        self.io.measure_zsurf(P.pos, P.type, P.rho, sim.grid)
-        need = n + self.io.buffer_bound()
-        if need > sim.capacity:
-            sim.grow(self._capacity_for(need))       # keeps particles, flags and zones
-        P, I = sim.p, sim.integ
-        arrays = {"pos": P.pos, "vel": P.vel, "rho": P.rho, "idp": P.idp, "mk": P.mk,
-                  "type": P.type, "excl": P.excl, "zone": P.zone,
-                  "vel_m1": I.vel_m1 if self.verlet else None,
-                  "rho_m1": I.rho_m1 if self.verlet else None, "tau": I.tau}
-        k = self.io.step_device(t_next, arrays, n, next_idp)
-        ictl[self._I_NP] = n + k
-        ictl[self._I_NEXT_IDP] = self.io.next_idp
-        sim.ictl.assign(ictl)
-
-    def _constrain(self, sim, host, n, dt):
-        """Interpolated-velocity zones: buffer particles move along n only (§8.5).  The
-        update moved them r += dt v; each one present at the previous step (matched by id)
-        is put back on the line through its previous position along n."""
-        prev = self._prev_positions
-        if prev is None:
-            return
-        pidp, ppos, pzone = prev
-        idp = sim.p.idp[:n].numpy()
-        buf = np.nonzero(host["type"] == TYPE_BUFFER)[0]
-        if buf.size == 0 or pidp.size == 0:
-            return
-        k = np.searchsorted(pidp, idp[buf])
-        k = np.minimum(k, pidp.size - 1)
-        found = pidp[k] == idp[buf]
-        sel, k = buf[found], k[found]
-        if sel.size == 0:
-            return
-        pos = host["pos"].copy()
-        dirs = np.array([z.direction for z in self.io.zones])[pzone[k]]
-        disp = pos[sel] - ppos[k]
-        pos[sel] = ppos[k] + dirs * np.sum(disp * dirs, axis=1)[:, None]
-        host["pos"] = pos
-        sim.p.pos[:n].assign(pos)
-
-    def _remember_positions(self, sim, n):
-        """Positions of the buffer particles of interpolated-velocity zones (by id)."""
-        zone = self.io._zone_buf[:n].numpy()
-        normal_only = np.array([z.velocity.mode == VEL_INTERPOLATED for z in self.io.zones])
-        sel = np.nonzero((zone >= 0) & normal_only[np.maximum(zone, 0)])[0]
-        idp = sim.p.idp[:n].numpy()[sel]
-        order = np.argsort(idp)
-        self._prev_positions = (idp[order], sim.p.pos[:n].numpy()[sel][order],
-                                zone[sel][order])
-
-    def initial_values(self, sim, grid):
-        """After the first division: the buffers' velocity and density at the start time
-        (calculated zsurf, analytic and extrapolated values), as DualSPHysics sets them
-        before its first step (``InOutInit``); a restart keeps the part's values."""
-        if self._restarted:
-            return
-        from ..state import T_T
-        self.io.measure_zsurf(sim.p.pos, sim.p.type, sim.p.rho, grid)
-        self.update_buffer(sim, grid, float(sim.tctl.numpy()[T_T]))
-
-    def update_buffer(self, sim, grid, t_next):
-        """After the division: buffer velocity/density (analytic, extrapolated)."""
-        n = sim.n()
-        also = [(sim.integ.vel_m1, sim.integ.rho_m1)] if self.verlet else []
-        self.io.update_buffer(t_next, sim.p.pos, sim.p.vel, sim.p.rho, sim.p.type, grid=grid,
-                              sorted_index=False, also=also, n=n)
-        if sim.p.zone is not None and n:
-            wp.copy(sim.p.zone, self.io._zone_buf, count=n)
-        if self.io.needs_motion_constraint:
-            self._remember_positions(sim, n)
-
-    def summary(self) -> dict:
-        """Counters per zone (lists: one entry per zone) and the zone state; the counters
-        "*_interval" cover the time since the previous call (one call per part)."""
-        a = self.io.part_attrs()
-        out = {}
-        for k, v in a.items():
-            key = k[len(STATE_PREFIX):]
-            out[key] = v.tolist() if isinstance(v, np.ndarray) else v
-        c, tot = self.io.counters.interval, self.io.counters.total
-        self.sim.log("  InOut " + "; ".join(
-            f"zone {z.index}: new {int(c['created'][z.index])} out "
-            f"{int(c['removed'][z.index])} (total {int(tot['created'][z.index])}/"
-            f"{int(tot['removed'][z.index])})" for z in self.io.zones))
-        self.io.end_interval()
-        return out
 
 
 @wp.kernel
@@ -1061,5 +740,5 @@ def surface_from_gauge(z: np.ndarray, fill: np.ndarray, limit: float) -> float:
     return float(z[k - 1] + (z[1] - z[0]) * (limit - f_a) / (fill[k] - f_a))
 
 
-__all__ = ["InOut", "SolverHook", "InactiveHook", "setup", "StepResult", "pairs_within", "surface_from_gauge", "REASON_INOUT",
+__all__ = ["InOut", "StepResult", "pairs_within", "surface_from_gauge", "REASON_INOUT",
            "COUNTER_NAMES"]

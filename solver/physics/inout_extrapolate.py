@@ -116,6 +116,59 @@ def buffer_analytic_kernel(pos: wp.array(dtype=wp.vec3d), zone: wp.array(dtype=w
         rho[i] = r
 
 
+@wp.func
+def store_extrapolated(i: int, dim: int, determ_limit: wp.float64, cr: int, cv: int,
+                       A: wp.mat44d, srho: wp.float64, grho: wp.vec3d, sv: wp.vec3d,
+                       gvx: wp.vec3d, gvy: wp.vec3d, gvz: wp.vec3d, dpos: wp.vec3d,
+                       rho: wp.array(dtype=float), vel: wp.array(dtype=wp.vec3)):
+    """Buffer particle i from the ghost-node sums: first order (the correction matrix A
+    inverted, value and gradient at the ghost node carried to the particle, ``dpos`` =
+    particle - ghost node) when |det A| >= determ_limit (3x3 of rows/columns 1, x, z in
+    2-D), else Shepard (sum / A11) when A11 > 0, else unchanged."""
+    zero = wp.float64(0.0)
+    if dim == 2:
+        A3 = wp.mat33d(A[0, 0], A[0, 1], A[0, 3], A[1, 0], A[1, 1], A[1, 3],
+                       A[3, 0], A[3, 1], A[3, 3])
+        det = wp.determinant(A3)
+        if wp.abs(det) >= determ_limit:
+            inv = wp.inverse(A3)
+            if cr == 1:
+                b = wp.vec3d(srho, grho[0], grho[2])
+                s = inv * b
+                rho[i] = float(s[0] - s[1] * dpos[0] - s[2] * dpos[2])
+            if cv == 1:
+                sx = inv * wp.vec3d(sv[0], gvx[0], gvx[2])
+                sz = inv * wp.vec3d(sv[2], gvz[0], gvz[2])
+                vel[i] = wp.vec3(float(sx[0] - sx[1] * dpos[0] - sx[2] * dpos[2]), 0.0,
+                                 float(sz[0] - sz[1] * dpos[0] - sz[2] * dpos[2]))
+        elif A[0, 0] > zero:
+            if cr == 1:
+                rho[i] = float(srho / A[0, 0])
+            if cv == 1:
+                vel[i] = wp.vec3(float(sv[0] / A[0, 0]), 0.0, float(sv[2] / A[0, 0]))
+    else:
+        det4 = wp.determinant(A)
+        if wp.abs(det4) >= determ_limit:
+            inv4 = wp.inverse(A)
+            if cr == 1:
+                s4 = inv4 * wp.vec4d(srho, grho[0], grho[1], grho[2])
+                rho[i] = float(s4[0] - s4[1] * dpos[0] - s4[2] * dpos[1] - s4[3] * dpos[2])
+            if cv == 1:
+                sx4 = inv4 * wp.vec4d(sv[0], gvx[0], gvx[1], gvx[2])
+                sy4 = inv4 * wp.vec4d(sv[1], gvy[0], gvy[1], gvy[2])
+                sz4 = inv4 * wp.vec4d(sv[2], gvz[0], gvz[1], gvz[2])
+                vel[i] = wp.vec3(
+                    float(sx4[0] - sx4[1] * dpos[0] - sx4[2] * dpos[1] - sx4[3] * dpos[2]),
+                    float(sy4[0] - sy4[1] * dpos[0] - sy4[2] * dpos[1] - sy4[3] * dpos[2]),
+                    float(sz4[0] - sz4[1] * dpos[0] - sz4[2] * dpos[1] - sz4[3] * dpos[2]))
+        elif A[0, 0] > zero:
+            if cr == 1:
+                rho[i] = float(srho / A[0, 0])
+            if cv == 1:
+                vel[i] = wp.vec3(float(sv[0] / A[0, 0]), float(sv[1] / A[0, 0]),
+                                 float(sv[2] / A[0, 0]))
+
+
 @wp.kernel
 def extrapolate_kernel(grid: CellGrid, use_sorted_index: int, pos: wp.array(dtype=wp.vec3d),
                        ptype: wp.array(dtype=Any), zone: wp.array(dtype=wp.int32), n: int,
@@ -218,47 +271,8 @@ def extrapolate_kernel(grid: CellGrid, use_sorted_index: int, pos: wp.array(dtyp
                             a33 += dr[2] * vg[2]
     A = wp.mat44d(a00, a01, a02, a03, a10, a11, a12, a13, a20, a21, a22, a23,
                   a30, a31, a32, a33)
-    dpos = xp - xg
-    if dim == 2:
-        A3 = wp.mat33d(a00, a01, a03, a10, a11, a13, a30, a31, a33)
-        det = wp.determinant(A3)
-        if wp.abs(det) >= determ_limit:
-            inv = wp.inverse(A3)
-            if cr == 1:
-                b = wp.vec3d(srho, grho[0], grho[2])
-                s = inv * b
-                rho[i] = float(s[0] - s[1] * dpos[0] - s[2] * dpos[2])
-            if cv == 1:
-                sx = inv * wp.vec3d(sv[0], gvx[0], gvx[2])
-                sz = inv * wp.vec3d(sv[2], gvz[0], gvz[2])
-                vel[i] = wp.vec3(float(sx[0] - sx[1] * dpos[0] - sx[2] * dpos[2]), 0.0,
-                                 float(sz[0] - sz[1] * dpos[0] - sz[2] * dpos[2]))
-        elif a00 > zero:
-            if cr == 1:
-                rho[i] = float(srho / a00)
-            if cv == 1:
-                vel[i] = wp.vec3(float(sv[0] / a00), 0.0, float(sv[2] / a00))
-    else:
-        det4 = wp.determinant(A)
-        if wp.abs(det4) >= determ_limit:
-            inv4 = wp.inverse(A)
-            if cr == 1:
-                s4 = inv4 * wp.vec4d(srho, grho[0], grho[1], grho[2])
-                rho[i] = float(s4[0] - s4[1] * dpos[0] - s4[2] * dpos[1] - s4[3] * dpos[2])
-            if cv == 1:
-                sx4 = inv4 * wp.vec4d(sv[0], gvx[0], gvx[1], gvx[2])
-                sy4 = inv4 * wp.vec4d(sv[1], gvy[0], gvy[1], gvy[2])
-                sz4 = inv4 * wp.vec4d(sv[2], gvz[0], gvz[1], gvz[2])
-                vel[i] = wp.vec3(
-                    float(sx4[0] - sx4[1] * dpos[0] - sx4[2] * dpos[1] - sx4[3] * dpos[2]),
-                    float(sy4[0] - sy4[1] * dpos[0] - sy4[2] * dpos[1] - sy4[3] * dpos[2]),
-                    float(sz4[0] - sz4[1] * dpos[0] - sz4[2] * dpos[1] - sz4[3] * dpos[2]))
-        elif a00 > zero:
-            if cr == 1:
-                rho[i] = float(srho / a00)
-            if cv == 1:
-                vel[i] = wp.vec3(float(sv[0] / a00), float(sv[1] / a00),
-                                 float(sv[2] / a00))
+    store_extrapolated(i, dim, determ_limit, cr, cv, A, srho, grho, sv, gvx, gvy, gvz,
+                       xp - xg, rho, vel)
 
 
 @wp.kernel

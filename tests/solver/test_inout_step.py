@@ -11,7 +11,8 @@ from sphsolver.errors import InputError
 from sphsolver.io import CaseData, MkBlock, XmlNode
 from sphsolver.kernels import kernel_w_np
 from sphsolver.neighbours import CellList
-from sphsolver.physics.inout import InOut, pairs_within, surface_from_gauge
+from sphsolver.physics.inout import InOut, surface_from_gauge
+from sphsolver.physics.inout_points import pairs_within
 
 DP = 0.02
 H = 0.2

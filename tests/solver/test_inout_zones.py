@@ -8,11 +8,12 @@ from lxml import etree
 
 from sphsolver.errors import InputError
 from sphsolver.io import XmlNode
-from sphsolver.physics.inout_zones import (BEHAVIOUR_INLET, BEHAVIOUR_OUTLET,
-                                           BEHAVIOUR_REVERSE, BEHAVIOUR_UNKNOWN, CaseGeometry,
-                                           VelocitySpec, TimeTable, eval_profile, euler_matrix,
-                                           flow_to_vel, parse_inout, profile_coefficients,
-                                           rotation_matrix)
+from sphsolver.physics.inout_imposed import (TimeTable, VelocitySpec, eval_profile,
+                                             profile_coefficients)
+from sphsolver.physics.inout_points import euler_matrix, rotation_matrix
+from sphsolver.physics.inout_reader import (BEHAVIOUR_INLET, BEHAVIOUR_OUTLET,
+                                            BEHAVIOUR_REVERSE, BEHAVIOUR_UNKNOWN)
+from sphsolver.physics.inout_zones import CaseGeometry, flow_to_vel, parse_inout
 
 DP = 0.02
 
