@@ -678,6 +678,13 @@ class InOut(InOutRecords):
                                     wp.zeros(g.shape[0], dtype=float, device=self.device))
         return self._gauge_cache[i]
 
+    def zsurf_unmeasured(self):
+        """Calculated zsurf levels before their first measurement: 0 (m), as DualSPHysics
+        v5.4's mesh gauge holds them until it first measures."""
+        for i, z in enumerate(self.zones):
+            if z.zsurf.mode == ZSURF_CALCULATED:
+                self.zsurf_current[i] = 0.0
+
     def measure_zsurf(self, pos, ptype, rho, grid, sorted_index=False):
         """Water level in front of zones with a calculated zsurf (§8.3), from the particles
         as they are: DualSPHysics measures it after the particle update and before the

@@ -170,12 +170,15 @@ class SolverHook:
 
     def initial_values(self, sim, grid):
         """After the first division: the buffers' velocity and density at the start time
-        (calculated zsurf, analytic and extrapolated values), as DualSPHysics sets them
-        before its first step (``InOutInit``); a restart keeps the part's values."""
+        (analytic and extrapolated values), as DualSPHysics sets them before its first
+        step (``InOutInit``); a restart keeps the part's values.  A calculated zsurf is 0
+        there: DualSPHysics v5.4 reads its mesh gauge before the gauge's first
+        measurement (its Run.out shows "Z-Surface value (initial): 0"); the first step
+        measures it."""
         if self._restarted:
             return
         from ..state import T_T
-        self.io.measure_zsurf(sim.p.pos, sim.p.type, sim.p.rho, grid)
+        self.io.zsurf_unmeasured()
         self.update_buffer(sim, grid, float(sim.tctl.numpy()[T_T]))
 
     def update_buffer(self, sim, grid, t_next):

@@ -1,0 +1,103 @@
+"""Inlet/outlet against DualSPHysics 5.4.355 on the same XML (issue "inlet/outlet: the same
+discharge, particle counts and surface as DualSPHysics 5.4"; PHYSICS.md §8).
+
+2-D channel 2 m long, 0.2 m deep at dp 0.02 m (tests/data/dualsphysics/inout_channel/, see
+its SOURCE.md), Symplectic, Wendland, artificial viscosity, DBC:
+
+- ``base``: uniform inlet 0.5 m/s (fixed zsurf, hydrostatic density, refilling 0, fluid
+  entering removed) at x = 0; outlet at x = 2 m with extrapolated velocity and density,
+  zsurf calculated from the fluid in front of it, refilling 0, fluid entering converted;
+- ``tallout``: parabolic inlet, refilling 1; outlet with hydrostatic density below its
+  calculated zsurf and advanced refilling, its points 3 dp above the water so that its
+  gauge finds the surface (which then sets the buffer density and the refilling).
+
+sphsolver runs each XML through gencase for 1 s (21 parts) and is compared part by part
+with DualSPHysics's numbers: particles in the domain (within 1 %), particles created and
+removed by the zones (within 1 % of DualSPHysics's totals at 1 s), the outlet's calculated
+zsurf (1 %), and the discharge per unit width at x = 0.5, 1 and 1.5 m (sum u V / 4dp in a
+slab 4dp wide) averaged over t = 0.5-1 s (1 %).  DualSPHysics's CPU runs are deterministic
+here (1 and 2 OpenMP threads give the same numbers), so the tolerance is the issue's 1 %.
+"""
+
+import csv
+import hashlib
+import os
+
+import numpy as np
+import pytest
+
+from sphsolver.io import list_parts, read_part
+
+pytestmark = pytest.mark.validation
+
+DATA = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data", "dualsphysics",
+                    "inout_channel")
+DP = 0.02
+STATIONS = (0.5, 1.0, 1.5)
+TMAX = 1.0
+TOUT = 0.05
+
+
+def reference(name):
+    with open(os.path.join(DATA, f"{name}_dsph54.csv")) as f:
+        return [{k: float(v) for k, v in row.items()} for row in csv.DictReader(f)]
+
+
+def discharge(pos, vel, rho, fluid, mass):
+    x = pos[:, 0]
+    return [float(np.sum((mass / rho * vel[:, 0])[fluid & (np.abs(x - s) < 2 * DP)]) / (4 * DP))
+            for s in STATIONS]
+
+
+def run_channel(name, out):
+    from gencase.cli import default_name, generate
+    from sphsolver.run import run_case
+    xml = os.path.join(DATA, f"{name}_Def.xml")
+    case = generate(xml)
+    with open(xml, "rb") as f:
+        data = case.case_data(default_name(xml), os.path.abspath(xml),
+                              hashlib.sha256(f.read()).hexdigest())
+    code, _ = run_case(str(out), data, "cpu", {}, quiet=True, tmax=TMAX, tout=TOUT)
+    assert code == 0
+    rows = []
+    for path in list_parts(str(out)):
+        a, at = read_part(path)
+        fluid = a["type"] >= 3
+        rows.append({"time": float(at["time"]), "np": a["pos"].shape[0],
+                     "created": int(np.sum(at["inout_created_total"])),
+                     "removed": int(np.sum(at["inout_removed_total"])),
+                     "q": discharge(a["pos"], a["vel"], a["rho"], fluid, at["mass_fluid"]),
+                     "zsurf_outlet": float(np.asarray(at["inout_zsurf_current"])[1])})
+    return rows
+
+
+@pytest.fixture(scope="module", params=["base", "tallout"])
+def channel(request, tmp_path_factory):
+    name = request.param
+    return name, reference(name), run_channel(name, tmp_path_factory.mktemp(name))
+
+
+def test_particle_counts_every_part(channel):
+    name, ref, got = channel
+    assert len(got) == len(ref)
+    for r, g in zip(ref, got):
+        assert g["time"] == pytest.approx(r["time"], abs=2e-3)
+        assert abs(g["np"] - r["np"]) <= 0.01 * r["np"], (name, r["part"], g["np"], r["np"])
+        for key in ("created", "removed"):
+            assert abs(g[key] - r[key]) <= 0.01 * ref[-1][key], (name, r["part"], key,
+                                                                 g[key], r[key])
+
+
+def test_discharge_at_stations(channel):
+    name, ref, got = channel
+    window = [k for k, r in enumerate(ref) if 0.5 - 1e-6 <= r["time"] <= TMAX + 1e-6]
+    for s, x in enumerate(STATIONS):
+        q_ref = np.mean([ref[k][f"q_x{x:g}"] for k in window])
+        q_got = np.mean([got[k]["q"][s] for k in window])
+        assert q_got == pytest.approx(q_ref, rel=0.01), (name, x, q_got, q_ref)
+
+
+def test_outlet_zsurf_every_part(channel):
+    name, ref, got = channel
+    for r, g in zip(ref[1:], got[1:]):
+        assert g["zsurf_outlet"] == pytest.approx(r["zsurf_outlet"], rel=0.01), (name, r["part"])
