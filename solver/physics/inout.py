@@ -398,8 +398,9 @@ class InOut(InOutRecords):
                 if mk.any():
                     create_from.append((pos[bi[mk]] - z.direction * z.width, i))
         bzone[remove] = -1
-        # Advanced refilling every refillingrate steps.
-        if self.nstep % self.config.refilling_rate == 0:
+        # Advanced refilling every refillingrate steps, from the first one on (DualSPHysics
+        # tests its 0-based step count: Nstep % RefillingRate == 0).
+        if self._refilling_step():
             for i, z in enumerate(self.zones):
                 if z.refilling != REFILL_ADVANCED:
                     continue
@@ -508,7 +509,7 @@ class InOut(InOutRecords):
         # advanced refilling (host, from the buffer particles of those zones)
         adv = [i for i, z in enumerate(self.zones) if z.refilling == REFILL_ADVANCED]
         m = n + k
-        if adv and self.nstep % self.config.refilling_rate == 0:
+        if adv and self._refilling_step():
             zone = A["zone"][:m].numpy()
             pos = A["pos"][:m].numpy()
             new_pos, new_zone = [], []
@@ -548,6 +549,12 @@ class InOut(InOutRecords):
         self.last_counts = step_counts
         return k
 
+    def _refilling_step(self) -> bool:
+        """Whether this step (``nstep``, counted from 1) refills advanced zones: the 1st,
+        the (1 + refillingrate)th, ... as DualSPHysics's ``Nstep % RefillingRate == 0``
+        with its step count from 0."""
+        return (self.nstep - 1) % self.config.refilling_rate == 0
+
     def _advanced_refill(self, z, bpos, zs):
         """New buffer positions of advanced refilling for one zone (§8.4 step 4)."""
         dp = self.dp
@@ -567,14 +574,22 @@ class InOut(InOutRecords):
                 v2, v3 = orthonormal_pair(n)
                 la = np.stack([pp @ v2, pp @ v3], axis=1)
                 lb = np.stack([bpos @ v2, bpos @ v3], axis=1)
-            ii, jj, s = pairs_within(la, lb, dp)
+            # candidates in double, then DualSPHysics's float32 test and extent
+            # (ComputeStepFillingCpu): a particle whose extent reaches the width by
+            # rounding is created there or not as in DualSPHysics
+            ii, jj, _ = pairs_within(la, lb, dp * (1 + 1e-6))
             dj = -((bpos[jj] - pp[ii]) @ n)
-            ext = dj + np.sqrt(np.maximum(dp * dp - s * s, 0.0))
-            best = np.full(act.size, -np.inf)
-            np.maximum.at(best, ii, ext)
-            dmax = np.where(np.isfinite(best), best, dp)
-        ok = dmax < z.width
-        return pp[ok] - z.direction * dmax[ok][:, None]
+            on_plane = bpos[jj] + dj[:, None] * n
+            gap = (pp[ii] - on_plane).astype(np.float32)
+            dist2 = np.sum(gap * gap, axis=1, dtype=np.float32)
+            dp2 = np.float32(dp) * np.float32(dp)
+            near = dist2 < dp2
+            ext = dj[near].astype(np.float32) + np.sqrt(dp2 - dist2[near])
+            best = np.full(act.size, -np.inf, dtype=np.float32)
+            np.maximum.at(best, ii[near], ext)
+            dmax = np.where(np.isfinite(best), best, np.float32(dp))
+        ok = dmax < np.float32(z.width)
+        return pp[ok] - z.direction * dmax[ok].astype(np.float64)[:, None]
 
     # ------------------------------------------------------------------ buffer data
     def _ensure_zone_buffer(self, n):
