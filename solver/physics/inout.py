@@ -56,6 +56,12 @@ Deviations from DualSPHysics v5.4 and limits (deliberate, documented):
   ``inout_zsurf_current``).
 - The zone of a buffer particle is derived from its position (nearest zone box) instead of
   being stored in its code, so restarts need no extra per-particle data.
+- A calculated zsurf is one level per zone, from one vertical gauge in front of the zone's
+  centre.  In 3-D DualSPHysics v5.4 measures a row of such gauges across the zone and
+  gives each buffer particle the level of the nearest one (``JSphInOutZsurf``, non-uniform
+  zsurf); over a level water surface both are the same.
+- New buffer particles take ids in particle order; DualSPHysics numbers them in the order
+  of its list of inout particles, so the same particles may carry other ids.
 """
 
 from __future__ import annotations
