@@ -8,16 +8,16 @@ from . import params
 from .errors import InputError, closest_name
 
 # blocks of a case file and what the solver does with them
-HANDLED_BLOCKS = {"motion", "inout", "periodic", "shifting", "simulationdomain", "floatings"}
+HANDLED_BLOCKS = {"motion", "inout", "periodic", "shifting", "simulationdomain", "floatings",
+                  "wavepaddles", "damping", "gauges"}
 INFO_BLOCKS = {"initials": "applied by gencase to the initial particles",
-               "gauges": "not computed during the run (use measuretool on the parts)",
                "normals": "used only by mDBC"}
 UNSUPPORTED_BLOCKS = {"floating": "floating bodies (a <floating> outside <floatings>)",
                       "chrono": "Chrono coupling", "moordyn": "MoorDyn moorings",
                       "moordynplus": "MoorDyn moorings", "mphase": "multiphase flow",
                       "multiphase": "multiphase flow", "nnewtonian": "multiphase flow",
-                      "wavepaddles": "wave paddles", "mlayerpistons": "multi-layer pistons",
-                      "relaxationzones": "relaxation zones", "damping": "damping zones",
+                      "mlayerpistons": "multi-layer pistons",
+                      "relaxationzones": "relaxation zones",
                       "accinputs": "external accelerations", "initialize": "run-time initialize",
                       "flexstrucs": "flexible structures", "vres": "variable resolution",
                       "inoutmesh": "inlet mesh data", "dsphchrono": "Chrono coupling"}
