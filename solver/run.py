@@ -20,14 +20,16 @@ failure, a nearly full exclusion log); every kernel of later steps in the batch 
 at once, so parts are written at exactly the first step with t >= output time, as
 DualSPHysics does.  Parts are written by a background thread.
 
-INOUT HOOK (open boundaries, ``solver/physics/inout.py``, PHYSICS.md section 8)
---------------------------------------------------------------------------------
+INOUT HOOK (open boundaries, ``solver/physics/inout_hook.py``, PHYSICS.md section 8)
+------------------------------------------------------------------------------------
 Used only when the case has an ``inout`` block; then the step is not graph-captured and the
-module is imported lazily (``from .physics import inout``).  The module provides::
+module is imported lazily (``from .physics import inout_hook``).  The module provides::
 
     inout.setup(sim) -> obj            # once, after the initial particles are on the device
                                        # and before the first division; may call
                                        # sim.grow(capacity) and create buffer particles
+    obj.initial_values(sim, grid)      # once, after the first division: buffer values at
+                                       # the start time
     obj.step(sim, t_next, dt)          # every step, after the particle update and motion,
                                        # BEFORE the cell division: may create particles
                                        # (append at [n, n+k): bump sim.ictl[I_NP] and take ids

@@ -324,9 +324,11 @@ class Simulation:
             self._motion()
             self.tctl.assign(saved)
         if self.has_inout:
-            from .physics import inout
-            self.inout = inout.setup(self)
+            from .physics import inout_hook
+            self.inout = inout_hook.setup(self)
         self.divide()
+        if self.inout is not None:
+            self.inout.initial_values(self, self.grid)
         self.check_failure()
 
     def grow(self, capacity: int):

@@ -23,7 +23,7 @@ module runs them:
 ``inout.step_device(time, arrays, n, next_idp) -> k``  (the same on the solver's Warp
     arrays: classification kernel, new particles' slots from an exclusive prefix sum of the
     creation flags, advanced refilling on the host every ``refillingrate`` steps; used by
-    the solver hook, :func:`setup` / :class:`SolverHook`)
+    the solver hook, :mod:`.inout_hook`)
 ``inout.update_buffer(time, pos, vel, rho, ptype, grid, sorted_index=False, also=())``
     (§8.4 step 5; call after the re-division, Warp arrays on the solver's device)
     zone of each buffer particle, analytic velocity/density, calculated zsurf from a gauge,
@@ -36,8 +36,8 @@ module runs them:
     the counters (per zone: created, removed, converted, totals and per output interval),
     the zone state needed to continue a run (next id, step count, calculated zsurf, flow
     factor) as part attributes, and the restore of that state from a part's attributes.
-``inout.summary()`` / ``inout.log_lines()``
-    counters for Run.json / lines for Run.out.
+``inout.summary()``
+    counters for Run.json.
 
 Bookkeeping: for every step, ``N_after = N_before + created - removed`` exactly; the solver
 adds its own exclusions (density, position, movement) so that at every part
@@ -56,22 +56,30 @@ Deviations from DualSPHysics v5.4 and limits (deliberate, documented):
   ``inout_zsurf_current``).
 - The zone of a buffer particle is derived from its position (nearest zone box) instead of
   being stored in its code, so restarts need no extra per-particle data.
+- A calculated zsurf is one level per zone, from one vertical gauge in front of the zone's
+  centre.  In 3-D DualSPHysics v5.4 measures a row of such gauges across the zone and
+  gives each buffer particle the level of the nearest one (``JSphInOutZsurf``, non-uniform
+  zsurf); over a level water surface both are the same.
+- New buffer particles take ids in particle order; DualSPHysics numbers them in the order
+  of its list of inout particles, so the same particles may carry other ids.
 """
 
 from __future__ import annotations
 
 import os
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 import warp as wp
 
 from ..errors import InputError
-from .inout_zones import (INPUT_CONVERT, INPUT_NONE, INPUT_REMOVE, REFILL_ADVANCED,
-                          REFILL_SIMPLE_FULL, RHO_CONSTANT, RHO_EXTRAPOLATED, RHO_HYDROSTATIC,
-                          VEL_EXTRAPOLATED, VEL_INTERPOLATED,
-                          ZSURF_CALCULATED, ZSURF_UNDEFINED, CaseGeometry, InOutConfig,
-                          flow_to_vel, parse_inout)
+from .inout_points import box_outside_distance_np, orthonormal_pair, pairs_within
+from .inout_reader import (INPUT_CONVERT, INPUT_NONE, INPUT_REMOVE, REFILL_ADVANCED,
+                           REFILL_SIMPLE_FULL, RHO_CONSTANT, RHO_EXTRAPOLATED, RHO_HYDROSTATIC,
+                           VEL_EXTRAPOLATED, VEL_INTERPOLATED, ZSURF_CALCULATED,
+                           ZSURF_UNDEFINED)
+from .inout_records import COUNTER_NAMES, Counters, InOutRecords
+from .inout_zones import CaseGeometry, InOutConfig, flow_to_vel, parse_inout
 from .inout_extrapolate import (C_CREATED, C_REM_INPUT, C_REM_OUT, C_REM_ZSURF, C_TO_BUFFER,
                                 C_TO_FLUID, NCOUNT, assign_zones_kernel, buffer_analytic_kernel,
                                 classify_kernel, constrain_motion_kernel, create_kernel,
@@ -81,61 +89,6 @@ from .inout_extrapolate import (C_CREATED, C_REM_INPUT, C_REM_OUT, C_REM_ZSURF, 
 TYPE_FLUID = 3
 TYPE_BUFFER = 4
 REASON_INOUT = 4              # /excluded reason "removed at an outlet / inout zone"
-STATE_PREFIX = "inout_"
-COUNTER_NAMES = ("created", "removed", "removed_outflow", "removed_input", "removed_zsurf",
-                 "to_buffer", "to_fluid")
-
-
-# ----------------------------------------------------------------------------------------
-# Vectorised geometry helpers (host)
-# ----------------------------------------------------------------------------------------
-
-def pairs_within(a: np.ndarray, b: np.ndarray, r: float):
-    """All pairs (i, j) with |a_i - b_j| < r (a: (na,k), b: (nb,k), k = 1..3), by cell
-    hashing and sorting: no loop over points.  Returns (i, j, dist)."""
-    a = np.asarray(a, dtype=np.float64)
-    b = np.asarray(b, dtype=np.float64)
-    if a.shape[0] == 0 or b.shape[0] == 0:
-        e = np.zeros(0, dtype=np.int64)
-        return e, e, np.zeros(0)
-    k = a.shape[1]
-    lo = np.minimum(a.min(axis=0), b.min(axis=0)) - r
-    ca = np.floor((a - lo) / r).astype(np.int64)
-    cb = np.floor((b - lo) / r).astype(np.int64)
-    dims = np.maximum(ca.max(axis=0), cb.max(axis=0)) + 3
-    strides = np.cumprod(np.concatenate([[1], dims[:-1]]))
-    kb = cb @ strides
-    order = np.argsort(kb, kind="stable")
-    kbs = kb[order]
-    ii, jj = [], []
-    offsets = np.array(np.meshgrid(*[[-1, 0, 1]] * k, indexing="ij")).reshape(k, -1).T
-    for off in offsets:                       # 3^k cell offsets, not a loop over points
-        key = (ca + off) @ strides
-        start = np.searchsorted(kbs, key, side="left")
-        end = np.searchsorted(kbs, key, side="right")
-        cnt = end - start
-        if not cnt.any():
-            continue
-        ia = np.repeat(np.arange(a.shape[0]), cnt)
-        first = np.repeat(start - np.concatenate([[0], np.cumsum(cnt)[:-1]]), cnt)
-        jb = order[first + np.arange(ia.size)]
-        ii.append(ia)
-        jj.append(jb)
-    if not ii:
-        e = np.zeros(0, dtype=np.int64)
-        return e, e, np.zeros(0)
-    ii = np.concatenate(ii)
-    jj = np.concatenate(jj)
-    d = np.linalg.norm(a[ii] - b[jj], axis=1)
-    keep = d < r
-    return ii[keep], jj[keep], d[keep]
-
-
-def box_outside_distance_np(pos, lo, hi):
-    below = np.where(pos < lo, lo - pos, 0.0)
-    above = np.where(pos > hi, pos - hi, 0.0)
-    d = np.where(np.isfinite(below), below, 0.0) + np.where(np.isfinite(above), above, 0.0)
-    return np.sqrt(np.sum(d * d, axis=-1))
 
 
 @dataclass
@@ -171,28 +124,9 @@ class StepResult:
         return int(self.counts["removed"].sum())
 
 
-@dataclass
-class _Counters:
-    nzones: int
-    total: dict = field(default_factory=dict)
-    interval: dict = field(default_factory=dict)
-
-    def __post_init__(self):
-        for name in COUNTER_NAMES:
-            self.total[name] = np.zeros(self.nzones, dtype=np.int64)
-            self.interval[name] = np.zeros(self.nzones, dtype=np.int64)
-
-    def add(self, counts: dict):
-        for name, v in counts.items():
-            self.total[name] += v
-            self.interval[name] += v
-
-    def reset_interval(self):
-        for name in COUNTER_NAMES:
-            self.interval[name][:] = 0
 
 
-class InOut:
+class InOut(InOutRecords):
     """Runs the inlet/outlet zones of a case (see the module docstring)."""
 
     def __init__(self, config: InOutConfig, geo: CaseGeometry, kernel: int = 2,
@@ -210,7 +144,7 @@ class InOut:
         self.hydro_k = float(geo.rho0 * abs(geo.gravity[2]) / geo.B)
         self.inv_gamma = 1.0 / geo.gamma
         self.nz = len(self.zones)
-        self.counters = _Counters(self.nz)
+        self.counters = Counters(self.nz)
         self.next_idp = 0
         self.nstep = 0
         self.start_count = 0
@@ -470,8 +404,9 @@ class InOut:
                 if mk.any():
                     create_from.append((pos[bi[mk]] - z.direction * z.width, i))
         bzone[remove] = -1
-        # Advanced refilling every refillingrate steps.
-        if self.nstep % self.config.refilling_rate == 0:
+        # Advanced refilling every refillingrate steps, from the first one on (DualSPHysics
+        # tests its 0-based step count: Nstep % RefillingRate == 0).
+        if self._refilling_step():
             for i, z in enumerate(self.zones):
                 if z.refilling != REFILL_ADVANCED:
                     continue
@@ -580,7 +515,7 @@ class InOut:
         # advanced refilling (host, from the buffer particles of those zones)
         adv = [i for i, z in enumerate(self.zones) if z.refilling == REFILL_ADVANCED]
         m = n + k
-        if adv and self.nstep % self.config.refilling_rate == 0:
+        if adv and self._refilling_step():
             zone = A["zone"][:m].numpy()
             pos = A["pos"][:m].numpy()
             new_pos, new_zone = [], []
@@ -620,6 +555,12 @@ class InOut:
         self.last_counts = step_counts
         return k
 
+    def _refilling_step(self) -> bool:
+        """Whether this step (``nstep``, counted from 1) refills advanced zones: the 1st,
+        the (1 + refillingrate)th, ... as DualSPHysics's ``Nstep % RefillingRate == 0``
+        with its step count from 0."""
+        return (self.nstep - 1) % self.config.refilling_rate == 0
+
     def _advanced_refill(self, z, bpos, zs):
         """New buffer positions of advanced refilling for one zone (§8.4 step 4)."""
         dp = self.dp
@@ -636,18 +577,25 @@ class InOut:
                 t = np.array([n[2], 0.0, -n[0]])
                 la, lb = (pp @ t)[:, None], (bpos @ t)[:, None]
             else:
-                from .inout_zones import orthonormal_pair
                 v2, v3 = orthonormal_pair(n)
                 la = np.stack([pp @ v2, pp @ v3], axis=1)
                 lb = np.stack([bpos @ v2, bpos @ v3], axis=1)
-            ii, jj, s = pairs_within(la, lb, dp)
+            # candidates in double, then DualSPHysics's float32 test and extent
+            # (ComputeStepFillingCpu): a particle whose extent reaches the width by
+            # rounding is created there or not as in DualSPHysics
+            ii, jj, _ = pairs_within(la, lb, dp * (1 + 1e-6))
             dj = -((bpos[jj] - pp[ii]) @ n)
-            ext = dj + np.sqrt(np.maximum(dp * dp - s * s, 0.0))
-            best = np.full(act.size, -np.inf)
-            np.maximum.at(best, ii, ext)
-            dmax = np.where(np.isfinite(best), best, dp)
-        ok = dmax < z.width
-        return pp[ok] - z.direction * dmax[ok][:, None]
+            on_plane = bpos[jj] + dj[:, None] * n
+            gap = (pp[ii] - on_plane).astype(np.float32)
+            dist2 = np.sum(gap * gap, axis=1, dtype=np.float32)
+            dp2 = np.float32(dp) * np.float32(dp)
+            near = dist2 < dp2
+            ext = dj[near].astype(np.float32) + np.sqrt(dp2 - dist2[near])
+            best = np.full(act.size, -np.inf, dtype=np.float32)
+            np.maximum.at(best, ii[near], ext)
+            dmax = np.where(np.isfinite(best), best, np.float32(dp))
+        ok = dmax < np.float32(z.width)
+        return pp[ok] - z.direction * dmax[ok].astype(np.float64)[:, None]
 
     # ------------------------------------------------------------------ buffer data
     def _ensure_zone_buffer(self, n):
@@ -675,8 +623,6 @@ class InOut:
         if n == 0:
             return
         zone = self.assign_zones(pos, ptype, n)
-        if grid is not None:
-            self._calculated_zsurf(pos, ptype, grid, sorted_index)
         zs = self.zsurf_at(time)
         c0, c1, frac = [], [], []
         for z in self.zones:
@@ -753,79 +699,31 @@ class InOut:
                                     wp.zeros(g.shape[0], dtype=float, device=self.device))
         return self._gauge_cache[i]
 
-    def _calculated_zsurf(self, pos, ptype, grid, sorted_index):
-        """Water level in front of zones with a calculated zsurf (§8.3)."""
+    def zsurf_unmeasured(self):
+        """Calculated zsurf levels before their first measurement: 0 (m), as DualSPHysics
+        v5.4's mesh gauge holds them until it first measures."""
+        for i, z in enumerate(self.zones):
+            if z.zsurf.mode == ZSURF_CALCULATED:
+                self.zsurf_current[i] = 0.0
+
+    def measure_zsurf(self, pos, ptype, rho, grid, sorted_index=False):
+        """Water level in front of zones with a calculated zsurf (§8.3), from the particles
+        as they are: DualSPHysics measures it after the particle update and before the
+        inout step (``RunGaugeSystem`` then ``InOutComputeStep``), with the cell list of
+        the previous division, and the step and the buffer update use that level."""
         for i, z in enumerate(self.zones):
             if z.zsurf.mode != ZSURF_CALCULATED:
                 continue
             g, wg, out = self._gauge_arrays(i, z)
             wp.launch(gauge_kernel, dim=g.shape[0],
-                      inputs=[grid, 1 if sorted_index else 0, pos, ptype, wg, float(self.h),
-                              self.kernel, self.dim, float(self.mass / self.rho0),
+                      inputs=[grid, 1 if sorted_index else 0, pos, ptype, rho, wg,
+                              float(self.h), self.kernel, self.dim, float(self.mass),
                               self.w_images, int(self.w_images.shape[0]), self.w_dom[0],
                               self.w_dom[1], out],
                       device=self.device)
             self.zsurf_current[i] = surface_from_gauge(g[:, 2], out.numpy(),
-                                                       0.4 if self.dim == 2 else 0.5,
-                                                       z.zsurf.fit)
+                                                       0.4 if self.dim == 2 else 0.5)
 
-    # ------------------------------------------------------------------ bookkeeping
-    def end_interval(self):
-        """Start a new output interval (call after writing a part)."""
-        self.counters.reset_interval()
-
-    def part_attrs(self) -> dict:
-        """Counters and zone state as part attributes (arrays have one entry per zone)."""
-        a = {}
-        for name in COUNTER_NAMES:
-            a[f"{STATE_PREFIX}{name}_total"] = self.counters.total[name].copy()
-            a[f"{STATE_PREFIX}{name}_interval"] = self.counters.interval[name].copy()
-        a[f"{STATE_PREFIX}nzones"] = self.nz
-        a[f"{STATE_PREFIX}next_idp"] = int(self.next_idp)
-        a[f"{STATE_PREFIX}nstep"] = int(self.nstep)
-        a[f"{STATE_PREFIX}start_count"] = int(self.start_count)
-        a[f"{STATE_PREFIX}zsurf_current"] = np.asarray(self.zsurf_current, dtype=np.float64)
-        a[f"{STATE_PREFIX}flow_to_vel"] = np.array([z.velocity.flow_to_vel for z in self.zones])
-        return a
-
-    def restore(self, attrs: dict, source: str = ""):
-        """Continue from a part written with :meth:`part_attrs` (restart)."""
-        key = f"{STATE_PREFIX}nzones"
-        if key not in attrs:
-            raise InputError("the part holds no inlet/outlet state", file=source,
-                             valid="restart from a part written by a run with these zones")
-        if int(attrs[key]) != self.nz:
-            raise InputError(f"the part has {int(attrs[key])} inout zones, the case "
-                             f"{self.nz}", file=source, valid="the same case as the run")
-        for name in COUNTER_NAMES:
-            self.counters.total[name] = np.asarray(
-                attrs[f"{STATE_PREFIX}{name}_total"], dtype=np.int64).reshape(self.nz).copy()
-            self.counters.interval[name] = np.zeros(self.nz, dtype=np.int64)
-        self.next_idp = int(attrs[f"{STATE_PREFIX}next_idp"])
-        self.nstep = int(attrs[f"{STATE_PREFIX}nstep"])
-        self.start_count = int(attrs[f"{STATE_PREFIX}start_count"])
-        self.zsurf_current = np.asarray(attrs[f"{STATE_PREFIX}zsurf_current"],
-                                        dtype=np.float64).reshape(self.nz).copy()
-        ftv = np.asarray(attrs[f"{STATE_PREFIX}flow_to_vel"], dtype=np.float64).reshape(self.nz)
-        for z, f in zip(self.zones, ftv):
-            z.velocity.flow_to_vel = float(f)
-
-    def summary(self) -> dict:
-        """Counters for Run.json."""
-        return {"zones": [{"index": z.index, "line": z.line, "shape": z.shape,
-                           "behaviour": ["inlet", "outlet", "reverse", "unknown"][z.behaviour],
-                           **{name: int(self.counters.total[name][z.index])
-                              for name in COUNTER_NAMES}} for z in self.zones],
-                "created": int(self.counters.total["created"].sum()),
-                "removed": int(self.counters.total["removed"].sum()),
-                "start_count": int(self.start_count), "initial": dict(self.init_info)}
-
-    def log_lines(self, interval: bool = True) -> list:
-        """Lines for Run.out: per zone created/removed in the interval (or in total)."""
-        c = self.counters.interval if interval else self.counters.total
-        what = "interval" if interval else "total"
-        return [f"  InOut zone {z.index}: new {int(c['created'][z.index])}, out "
-                f"{int(c['removed'][z.index])} ({what})" for z in self.zones]
 
     def config_lines(self) -> list:
         lines = self.config.describe()
@@ -836,180 +734,6 @@ class InOut:
         return lines
 
 
-# ----------------------------------------------------------------------------------------
-# The solver's hook (solver/run.py docstring "INOUT HOOK")
-# ----------------------------------------------------------------------------------------
-
-def setup(sim):
-    """Build the zones of ``sim.case`` on ``sim.device`` and set up the buffers (hook of
-    ``Simulation.initialise``).  A restart (``sim.restart_attrs``: the attributes of the
-    part restarted from) restores the zone state instead of creating the initial buffers."""
-    node = sim.case.blocks.get("inout") if sim.case.blocks else None
-    if node is None or str(node.get("active", "true")).strip().lower() in ("false", "0"):
-        sim.log("inout: the <inout> block is inactive (active=\"false\"): no zones")
-        return InactiveHook()
-    return SolverHook(sim)
-
-
-class InactiveHook:
-    """The hook of a case whose <inout> block is switched off: does nothing."""
-
-    def step(self, sim, t_next, dt):
-        return None
-
-    def update_buffer(self, sim, grid, t_next):
-        return None
-
-    def summary(self) -> dict:
-        return {}
-
-
-class SolverHook:
-    """Adapter between :class:`InOut` and the solver's ``Simulation`` (see run.py)."""
-
-    def __init__(self, sim):
-        from ..state import I_NEXT_IDP, I_NP
-        self._I_NP, self._I_NEXT_IDP = I_NP, I_NEXT_IDP
-        self.sim = sim
-        self.io = InOut.from_case(sim.case, device=sim.device, kernel=int(sim.cfg.kernel),
-                                  domain=(sim.pointmin, sim.pointmax))
-        self.verlet = not sim.symplectic
-        self._prev_positions = None
-        self.io.set_periodic(sim.images_np, sim.pointmin, sim.pointmax)
-        restart = getattr(sim, "restart_attrs", None)
-        if restart and f"{STATE_PREFIX}nzones" in restart:
-            self.io.restore(restart, source=str(getattr(sim, "restart_path", "")))
-            # the buffers are in the part; refresh the zone array
-            n = sim.n()
-            self._write_zone(self.io.zone_of_particles(sim.p.pos[:n].numpy(),
-                                                       sim.p.type[:n].numpy()), 0, n)
-        elif restart:
-            raise InputError("the part restarted from holds no inlet/outlet state",
-                             file=str(getattr(sim, "restart_path", "")) or None,
-                             valid="a part written by a run with these inout zones")
-        else:
-            self._initial_buffers()
-        if self.io.needs_motion_constraint:
-            n = sim.n()
-            self.io.assign_zones(sim.p.pos, sim.p.type, n)
-            self._remember_positions(sim, n)
-        for line in self.io.config_lines():
-            sim.log(line)
-
-    # the solver's arrays -------------------------------------------------------------
-    def _host(self, n, names):
-        P = self.sim.p
-        return {k: getattr(P, k)[:n].numpy() for k in names}
-
-    def _write_zone(self, zone, start, stop):
-        if self.sim.p.zone is not None and stop > start:
-            self.sim.p.zone[start:stop].assign(np.asarray(zone, dtype=np.int32))
-
-    def _initial_buffers(self):
-        sim = self.sim
-        n = sim.n()
-        names = ("pos", "vel", "rho", "idp", "mk", "type")
-        parts = self._host(n, names)
-        out = self.io.initial_particles(parts)
-        m = out["pos"].shape[0]
-        if m > sim.capacity:
-            sim.grow(self._capacity_for(m))
-        sim.replace_particles(out)
-        self.io.next_idp = int(sim.ictl.numpy()[self._I_NEXT_IDP])
-        self._write_zone(self.io.zone_of_particles(out["pos"], out["type"]), 0, m)
-
-    def _capacity_for(self, m):
-        size = self.io.config.memory_resize[1] if self.sim.capacity > 1 else \
-            self.io.config.memory_resize[0]
-        nbuf = max(1, int(sum(z.points.shape[0] * z.layers for z in self.io.zones)))
-        return int(m + max(size, 1.0) * nbuf + 16)
-
-    # hook calls ----------------------------------------------------------------------
-    def step(self, sim, t_next, dt):
-        """After the particle update, before the division: create, remove, convert (on the
-        device, :meth:`InOut.step_device`)."""
-        # read once (step_device does not change ictl); a copy, as on the CPU device
-        # .numpy() is a view of the device array
-        ictl = sim.ictl.numpy().copy()
-        n = int(ictl[self._I_NP])
-        next_idp = int(ictl[self._I_NEXT_IDP])
-        if self.io.needs_motion_constraint:
-            host = self._host(n, ("pos", "type"))
-            self._constrain(sim, host, n, dt)
-        need = n + self.io.buffer_bound()
-        if need > sim.capacity:
-            sim.grow(self._capacity_for(need))       # keeps particles, flags and zones
-        P, I = sim.p, sim.integ
-        arrays = {"pos": P.pos, "vel": P.vel, "rho": P.rho, "idp": P.idp, "mk": P.mk,
-                  "type": P.type, "excl": P.excl, "zone": P.zone,
-                  "vel_m1": I.vel_m1 if self.verlet else None,
-                  "rho_m1": I.rho_m1 if self.verlet else None, "tau": I.tau}
-        k = self.io.step_device(t_next, arrays, n, next_idp)
-        ictl[self._I_NP] = n + k
-        ictl[self._I_NEXT_IDP] = self.io.next_idp
-        sim.ictl.assign(ictl)
-
-    def _constrain(self, sim, host, n, dt):
-        """Interpolated-velocity zones: buffer particles move along n only (§8.5).  The
-        update moved them r += dt v; each one present at the previous step (matched by id)
-        is put back on the line through its previous position along n."""
-        prev = self._prev_positions
-        if prev is None:
-            return
-        pidp, ppos, pzone = prev
-        idp = sim.p.idp[:n].numpy()
-        buf = np.nonzero(host["type"] == TYPE_BUFFER)[0]
-        if buf.size == 0 or pidp.size == 0:
-            return
-        k = np.searchsorted(pidp, idp[buf])
-        k = np.minimum(k, pidp.size - 1)
-        found = pidp[k] == idp[buf]
-        sel, k = buf[found], k[found]
-        if sel.size == 0:
-            return
-        pos = host["pos"].copy()
-        dirs = np.array([z.direction for z in self.io.zones])[pzone[k]]
-        disp = pos[sel] - ppos[k]
-        pos[sel] = ppos[k] + dirs * np.sum(disp * dirs, axis=1)[:, None]
-        host["pos"] = pos
-        sim.p.pos[:n].assign(pos)
-
-    def _remember_positions(self, sim, n):
-        """Positions of the buffer particles of interpolated-velocity zones (by id)."""
-        zone = self.io._zone_buf[:n].numpy()
-        normal_only = np.array([z.velocity.mode == VEL_INTERPOLATED for z in self.io.zones])
-        sel = np.nonzero((zone >= 0) & normal_only[np.maximum(zone, 0)])[0]
-        idp = sim.p.idp[:n].numpy()[sel]
-        order = np.argsort(idp)
-        self._prev_positions = (idp[order], sim.p.pos[:n].numpy()[sel][order],
-                                zone[sel][order])
-
-    def update_buffer(self, sim, grid, t_next):
-        """After the division: buffer velocity/density (analytic, extrapolated)."""
-        n = sim.n()
-        also = [(sim.integ.vel_m1, sim.integ.rho_m1)] if self.verlet else []
-        self.io.update_buffer(t_next, sim.p.pos, sim.p.vel, sim.p.rho, sim.p.type, grid=grid,
-                              sorted_index=False, also=also, n=n)
-        if sim.p.zone is not None and n:
-            wp.copy(sim.p.zone, self.io._zone_buf, count=n)
-        if self.io.needs_motion_constraint:
-            self._remember_positions(sim, n)
-
-    def summary(self) -> dict:
-        """Counters per zone (lists: one entry per zone) and the zone state; the counters
-        "*_interval" cover the time since the previous call (one call per part)."""
-        a = self.io.part_attrs()
-        out = {}
-        for k, v in a.items():
-            key = k[len(STATE_PREFIX):]
-            out[key] = v.tolist() if isinstance(v, np.ndarray) else v
-        c, tot = self.io.counters.interval, self.io.counters.total
-        self.sim.log("  InOut " + "; ".join(
-            f"zone {z.index}: new {int(c['created'][z.index])} out "
-            f"{int(c['removed'][z.index])} (total {int(tot['created'][z.index])}/"
-            f"{int(tot['removed'][z.index])})" for z in self.io.zones))
-        self.io.end_interval()
-        return out
 
 
 @wp.kernel
@@ -1024,22 +748,25 @@ def _copy_buffer_kernel(zone: wp.array(dtype=wp.int32), n: int, vel: wp.array(dt
         rho2[i] = rho[i]
 
 
-def surface_from_gauge(z: np.ndarray, fill: np.ndarray, limit: float, fit: float) -> float:
-    """Free-surface level on a vertical gauge: the first crossing of ``fill`` below
-    ``limit`` above the first point at or above it (linear between the two points),
-    minus ``fit``.  No water: the gauge bottom; water over the whole gauge: its top."""
-    wet = fill >= limit
-    if not wet.any():
+def surface_from_gauge(z: np.ndarray, fill: np.ndarray, limit: float) -> float:
+    """Free-surface level on a vertical gauge of equally spaced points ``z`` (bottom up),
+    as DualSPHysics v5.4's mesh gauge finds it (``JGaugeMesh::CalculeCpuT``): going up,
+    the first point whose ``fill`` is below ``limit`` after one above it; the level lies
+    between the point before it and it, at the fraction (limit - f_a) / (f - f_a) of the
+    spacing, f_a being the last fill above the limit.  No point above the limit: the
+    gauge bottom; no crossing after one: the gauge top.  ``<zsurffit>`` is not applied
+    (v5.4 adds it only with its older gauge, JGaugeSwl)."""
+    above = fill > limit
+    if not above.any():
         return float(z[0])
-    k0 = int(np.argmax(wet))
-    dry = np.nonzero(~wet[k0:])[0]
-    if dry.size == 0:
-        return float(z[-1]) - fit
-    k = k0 + int(dry[0])
-    f0, f1 = fill[k - 1], fill[k]
-    t = (f0 - limit) / (f0 - f1) if f0 != f1 else 0.0
-    return float(z[k - 1] + t * (z[k] - z[k - 1])) - fit
+    k0 = int(np.argmax(above))
+    below = np.nonzero(fill[k0:] < limit)[0]
+    if below.size == 0:
+        return float(z[-1])
+    k = k0 + int(below[0])
+    f_a = fill[k0:k][above[k0:k]][-1]
+    return float(z[k - 1] + (z[1] - z[0]) * (limit - f_a) / (fill[k] - f_a))
 
 
-__all__ = ["InOut", "SolverHook", "InactiveHook", "setup", "StepResult", "pairs_within", "surface_from_gauge", "REASON_INOUT",
+__all__ = ["InOut", "StepResult", "pairs_within", "surface_from_gauge", "REASON_INOUT",
            "COUNTER_NAMES"]
