@@ -20,10 +20,12 @@ module runs them:
     along).  Returns the new arrays (removed particles dropped, converted ones retyped, new
     buffer particles appended at the end with velocity 0 and density rho0), the records of
     the removed particles (for ``/excluded``, reason 4) and the counts of this step.
-``inout.step_device(time, arrays, n, next_idp) -> k``  (the same on the solver's Warp
-    arrays: classification kernel, new particles' slots from an exclusive prefix sum of the
+``inout.step_device(time, arrays, ictl)``  (the same on the solver's Warp arrays, the
+    count and next id read and advanced in the device control words ``ictl``:
+    classification kernel, new particles' slots from an exclusive prefix sum of the
     creation flags, advanced refilling on the host every ``refillingrate`` steps; used by
-    the solver hook, :mod:`.inout_hook`)
+    the solver hook, :mod:`.inout_hook`; ``inout.sync_counters()`` brings the counts to
+    the host)
 ``inout.update_buffer(time, pos, vel, rho, ptype, grid, sorted_index=False, also=())``
     (§8.4 step 5; call after the re-division, Warp arrays on the solver's device)
     zone of each buffer particle, analytic velocity/density, calculated zsurf from a gauge,
@@ -84,6 +86,7 @@ from .inout_extrapolate import (C_CREATED, C_REM_INPUT, C_REM_OUT, C_REM_ZSURF, 
                                 C_TO_FLUID, NCOUNT, assign_zones_kernel, buffer_analytic_kernel,
                                 classify_kernel, constrain_motion_kernel, create_kernel,
                                 creation_flags_kernel, extrapolate_kernel, fill_new_kernel,
+                                commit_created_kernel, zero_new_tau_kernel,
                                 gauge_kernel)
 
 TYPE_FLUID = 3
@@ -156,7 +159,6 @@ class InOut(InOutRecords):
         self._zone_buf = None
         self._step_buf = None
         self._gauge_cache = {}
-        self.last_counts = None
 
     # ------------------------------------------------------------------ construction
     @classmethod
@@ -214,6 +216,9 @@ class InOut(InOutRecords):
         nz = len(Z)
         self._w_zs64 = wp.zeros(nz, dtype=wp.float64, device=dev)
         self._w_counts = wp.zeros((nz, NCOUNT), dtype=wp.int32, device=dev)
+        self._w_counts_total = wp.zeros((nz, NCOUNT), dtype=wp.int64, device=dev)
+        self._w_new_range = wp.zeros(2, dtype=wp.int32, device=dev)
+        self._refill_created = np.zeros(nz, dtype=np.int64)
         self._w_profile_now = (wp.zeros(nz, dtype=wp.vec4, device=dev),
                                wp.zeros(nz, dtype=wp.vec4, device=dev),
                                wp.zeros(nz, dtype=float, device=dev),
@@ -468,14 +473,18 @@ class InOut(InOutRecords):
         """An upper bound of the particles one step can create (capacity planning)."""
         return int(sum(z.points.shape[0] * (z.layers + 3) for z in self.zones))
 
-    def step_device(self, time: float, arrays: dict, n: int, next_idp: int) -> int:
+    def step_device(self, time: float, arrays: dict, ictl) -> None:
         """§8.4 steps 1-4 on the device arrays (the solver's path).  ``arrays``: Warp arrays
         pos, vel, rho, idp, mk, type, excl, zone (capacity >= n + buffer_bound()), optional
-        vel_m1/rho_m1 (Verlet) and tau (SPS).  Removals set excl = 4, conversions retype,
-        new buffer particles are appended at [n, n + k) with ids next_idp.. (simple
-        refilling: an exclusive prefix sum of the creation flags gives each its slot, in
-        particle order; advanced refilling, every refillingrate steps, is computed on the
-        host from the zone's buffer particles).  Returns k; counters are updated."""
+        vel_m1/rho_m1 (Verlet) and tau (SPS).  ``ictl``: the solver's int32 control words on
+        the device, whose count n (``I_NP``) and next id (``I_NEXT_IDP``) the kernels read
+        and advance there: every kernel is launched over the capacity and returns beyond n,
+        so nothing is read back.  Removals set excl = 4, conversions retype, new buffer
+        particles are appended at [n, n + k) with ids next_idp.. (simple refilling: an
+        exclusive prefix sum of the creation flags gives each its slot, in particle order).
+        Advanced refilling, every refillingrate steps, is computed on the host from the
+        zone's buffer particles (a host read on those steps only).  The counts accumulate on
+        the device; :meth:`sync_counters` adds them to ``counters``."""
         self.nstep += 1
         dev = self.device
         A = arrays
@@ -488,72 +497,87 @@ class InOut(InOutRecords):
         create, flag, offset = self._step_buf
         counts = self._w_counts
         counts.zero_()
-        if n:
-            wp.launch(classify_kernel, dim=n,
-                      inputs=[A["pos"], A["type"], A["excl"], n, self.nz, self.w_lo, self.w_hi,
-                              self.w_plane, self.w_dir, self.w_width, self.w_treat,
-                              self.w_refill, self.w_remove_above, wzs,
-                              1 if self.config.use_box_limit else 0, A["zone"], create, counts],
-                      device=dev)
-            wp.launch(creation_flags_kernel, dim=n, inputs=[create, n, flag], device=dev)
-            wp.utils.array_scan(flag[:n], offset[:n], inclusive=False)
-            # the capacity holds n + buffer_bound(): no host read of the count before
-            wp.launch(create_kernel, dim=n,
-                      inputs=[create, offset, n, self.w_dir, self.w_width, self.w_mk,
-                              int(next_idp), float(self.rho0), A["pos"], A["vel"], A["rho"],
-                              A["idp"], A["mk"], A["type"], A["excl"], A["zone"], counts],
-                      device=dev)
-        c = counts.numpy()
-        k = int(c[:, C_CREATED].sum())
+        wp.launch(classify_kernel, dim=cap,
+                  inputs=[A["pos"], A["type"], A["excl"], ictl, self.nz, self.w_lo, self.w_hi,
+                          self.w_plane, self.w_dir, self.w_width, self.w_treat,
+                          self.w_refill, self.w_remove_above, wzs,
+                          1 if self.config.use_box_limit else 0, A["zone"], create, counts],
+                  device=dev)
+        wp.launch(creation_flags_kernel, dim=cap, inputs=[create, ictl, flag], device=dev)
+        wp.utils.array_scan(flag[:cap], offset[:cap], inclusive=False)
+        wp.launch(create_kernel, dim=cap,
+                  inputs=[create, offset, ictl, self.w_dir, self.w_width, self.w_mk,
+                          float(self.rho0), A["pos"], A["vel"], A["rho"],
+                          A["idp"], A["mk"], A["type"], A["excl"], A["zone"], counts],
+                  device=dev)
+        new_range = self._w_new_range
+        wp.launch(commit_created_kernel, dim=1,
+                  inputs=[counts, self.nz, ictl, new_range, self._w_counts_total], device=dev)
+        adv = [i for i, z in enumerate(self.zones) if z.refilling == REFILL_ADVANCED]
+        if adv and self._refilling_step():
+            self._advanced_refill_device(A, ictl, adv, zs)
+        if A.get("vel_m1") is not None:
+            wp.launch(fill_new_kernel, dim=cap,
+                      inputs=[new_range, A["vel_m1"], A["rho_m1"], float(self.rho0)], device=dev)
+        if A.get("tau") is not None and A["tau"].shape[0] == cap:
+            wp.launch(zero_new_tau_kernel, dim=cap, inputs=[new_range, A["tau"]], device=dev)
+
+    def _advanced_refill_device(self, A, ictl, adv, zs):
+        """Advanced refilling of the zones ``adv`` (host): appends the new buffer particles
+        after those of the step, advancing ``ictl`` and the range of new particles."""
+        from ..state import I_NEXT_IDP, I_NP
+        ctl = ictl.numpy().copy()       # a copy: on the CPU device numpy() is a view
+        rng = self._w_new_range.numpy().copy()
+        m, next_idp = int(ctl[I_NP]), int(ctl[I_NEXT_IDP])
+        zone = A["zone"][:m].numpy()
+        pos = A["pos"][:m].numpy()
+        new_pos, new_zone = [], []
+        for i in adv:
+            pts = self._advanced_refill(self.zones[i], pos[zone == i], zs[i])
+            if pts.shape[0]:
+                new_pos.append(pts)
+                new_zone.append(np.full(pts.shape[0], i))
+        if not new_pos:
+            return
+        cp = np.concatenate(new_pos)
+        cz = np.concatenate(new_zone)
+        na = cp.shape[0]
+        if m + na > A["pos"].shape[0]:
+            raise RuntimeError("inout: capacity too small for advanced refilling")
+        sl = slice(m, m + na)
+        A["pos"][sl].assign(cp)
+        A["vel"][sl].assign(np.zeros((na, 3), np.float32))
+        A["rho"][sl].assign(np.full(na, self.rho0, np.float32))
+        A["idp"][sl].assign(np.arange(next_idp, next_idp + na, dtype=np.uint32))
+        A["mk"][sl].assign(np.array([self.zones[i].mk for i in cz], dtype=np.uint16))
+        A["type"][sl].assign(np.full(na, TYPE_BUFFER, np.uint8))
+        A["excl"][sl].assign(np.zeros(na, np.uint8))
+        A["zone"][sl].assign(cz.astype(np.int32))
+        ctl[I_NP] += na
+        ctl[I_NEXT_IDP] += na
+        ictl.assign(ctl)
+        rng[1] += na
+        self._w_new_range.assign(rng)
+        self._refill_created += np.bincount(cz, minlength=self.nz)
+
+    def sync_counters(self) -> dict:
+        """Adds the counts accumulated since the last call (on the device; those of advanced
+        refilling on the host) to ``counters`` (a host read: at output times) and returns
+        them (per zone, by name)."""
+        c = self._w_counts_total.numpy().copy()
+        self._w_counts_total.zero_()
         step_counts = {name: np.zeros(self.nz, dtype=np.int64) for name in COUNTER_NAMES}
         step_counts["to_buffer"] += c[:, C_TO_BUFFER]
         step_counts["removed_input"] += c[:, C_REM_INPUT]
         step_counts["removed_zsurf"] += c[:, C_REM_ZSURF]
         step_counts["removed_outflow"] += c[:, C_REM_OUT]
         step_counts["to_fluid"] += c[:, C_TO_FLUID]
-        step_counts["created"] += c[:, C_CREATED]
-        # advanced refilling (host, from the buffer particles of those zones)
-        adv = [i for i, z in enumerate(self.zones) if z.refilling == REFILL_ADVANCED]
-        m = n + k
-        if adv and self._refilling_step():
-            zone = A["zone"][:m].numpy()
-            pos = A["pos"][:m].numpy()
-            new_pos, new_zone = [], []
-            for i in adv:
-                sel = zone == i
-                pts = self._advanced_refill(self.zones[i], pos[sel], zs[i])
-                if pts.shape[0]:
-                    new_pos.append(pts)
-                    new_zone.append(np.full(pts.shape[0], i))
-            if new_pos:
-                cp = np.concatenate(new_pos)
-                cz = np.concatenate(new_zone)
-                na = cp.shape[0]
-                if m + na > cap:
-                    raise RuntimeError("inout: capacity too small for advanced refilling")
-                sl = slice(m, m + na)
-                A["pos"][sl].assign(cp)
-                A["vel"][sl].assign(np.zeros((na, 3), np.float32))
-                A["rho"][sl].assign(np.full(na, self.rho0, np.float32))
-                A["idp"][sl].assign(np.arange(next_idp + k, next_idp + k + na, dtype=np.uint32))
-                A["mk"][sl].assign(np.array([self.zones[i].mk for i in cz], dtype=np.uint16))
-                A["type"][sl].assign(np.full(na, TYPE_BUFFER, np.uint8))
-                A["excl"][sl].assign(np.zeros(na, np.uint8))
-                A["zone"][sl].assign(cz.astype(np.int32))
-                step_counts["created"] += np.bincount(cz, minlength=self.nz)
-                k += na
-        if k:
-            if A.get("vel_m1") is not None:
-                wp.launch(fill_new_kernel, dim=k,
-                          inputs=[n, k, A["vel_m1"], A["rho_m1"], float(self.rho0)], device=dev)
-            if A.get("tau") is not None and A["tau"].shape[0] == cap:
-                A["tau"][n:n + k].zero_()
+        step_counts["created"] += c[:, C_CREATED] + self._refill_created
+        self._refill_created[:] = 0
         step_counts["removed"] = step_counts["removed_outflow"] + \
             step_counts["removed_input"] + step_counts["removed_zsurf"]
         self.counters.add(step_counts)
-        self.next_idp = int(next_idp + k)
-        self.last_counts = step_counts
-        return k
+        return step_counts
 
     def _refilling_step(self) -> bool:
         """Whether this step (``nstep``, counted from 1) refills advanced zones: the 1st,

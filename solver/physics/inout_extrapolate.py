@@ -29,6 +29,7 @@ import warp as wp
 
 from ..kernels import kernel_fac, kernel_w
 from ..neighbours import CellGrid, cell_hi, cell_linear, cell_lo
+from ..state import I_NEXT_IDP, I_NP
 
 TYPE_FLUID = 3
 TYPE_BUFFER = 4
@@ -335,7 +336,7 @@ NCOUNT = 6
 
 @wp.kernel
 def classify_kernel(pos: wp.array(dtype=wp.vec3d), ptype: wp.array(dtype=wp.uint8),
-                    excl: wp.array(dtype=wp.uint8), n: int, nzones: int,
+                    excl: wp.array(dtype=wp.uint8), ictl: wp.array(dtype=wp.int32), nzones: int,
                     box_lo: wp.array(dtype=wp.vec3d), box_hi: wp.array(dtype=wp.vec3d),
                     plane_point: wp.array(dtype=wp.vec3d), direction: wp.array(dtype=wp.vec3d),
                     width: wp.array(dtype=wp.float64), treatment: wp.array(dtype=wp.int32),
@@ -347,9 +348,9 @@ def classify_kernel(pos: wp.array(dtype=wp.vec3d), ptype: wp.array(dtype=wp.uint
     (excl = 4) or converted (type 4); a buffer particle beyond the zone width (or above
     zsurf with remove) is removed, one that crossed the plane becomes fluid and, with
     simple refilling, asks for a new buffer particle (create = 1).  zone: the buffer zone
-    after the step (-1 for others)."""
+    after the step (-1 for others).  n is the solver's count ``ictl[I_NP]`` (device)."""
     i = wp.tid()
-    if i >= n:
+    if i >= ictl[I_NP]:
         return
     create[i] = 0
     t = int(ptype[i])
@@ -413,10 +414,13 @@ def classify_kernel(pos: wp.array(dtype=wp.vec3d), ptype: wp.array(dtype=wp.uint
 
 
 @wp.kernel
-def creation_flags_kernel(create: wp.array(dtype=wp.int32), n: int,
+def creation_flags_kernel(create: wp.array(dtype=wp.int32), ictl: wp.array(dtype=wp.int32),
                           flag: wp.array(dtype=wp.int32)):
+    """1 where a particle of [0, n) asks for a new buffer particle, 0 elsewhere up to the
+    launch dimension (the capacity), so a scan over the capacity gives the slots."""
     i = wp.tid()
-    if i >= n:
+    if i >= ictl[I_NP]:
+        flag[i] = 0
         return
     if create[i] > 0:
         flag[i] = 1
@@ -425,16 +429,21 @@ def creation_flags_kernel(create: wp.array(dtype=wp.int32), n: int,
 
 
 @wp.kernel
-def create_kernel(create: wp.array(dtype=wp.int32), offset: wp.array(dtype=wp.int32), n: int,
+def create_kernel(create: wp.array(dtype=wp.int32), offset: wp.array(dtype=wp.int32),
+                  ictl: wp.array(dtype=wp.int32),
                   direction: wp.array(dtype=wp.vec3d), width: wp.array(dtype=wp.float64),
-                  zone_mk: wp.array(dtype=wp.int32), next_idp: int, rho0: float,
+                  zone_mk: wp.array(dtype=wp.int32), rho0: float,
                   pos: wp.array(dtype=wp.vec3d), vel: wp.array(dtype=wp.vec3),
                   rho: wp.array(dtype=float), idp: wp.array(dtype=wp.uint32),
                   mk: wp.array(dtype=wp.uint16), ptype: wp.array(dtype=wp.uint8),
                   excl: wp.array(dtype=wp.uint8), zone: wp.array(dtype=wp.int32),
                   counts: wp.array2d(dtype=wp.int32)):
     """A new buffer particle at x - w n for every particle with create > 0, written at
-    n + (exclusive prefix sum of the flags): ids next_idp + that offset, in index order."""
+    n + (exclusive prefix sum of the flags): ids next_idp + that offset, in index order
+    (n = ``ictl[I_NP]``, next_idp = ``ictl[I_NEXT_IDP]``, both still those before the step:
+    :func:`commit_created_kernel` advances them after this kernel)."""
+    n = ictl[I_NP]
+    next_idp = ictl[I_NEXT_IDP]
     i = wp.tid()
     if i >= n:
         return
@@ -456,16 +465,47 @@ def create_kernel(create: wp.array(dtype=wp.int32), offset: wp.array(dtype=wp.in
 
 
 @wp.kernel
-def fill_new_kernel(start: int, count: int, vel_m1: wp.array(dtype=wp.vec3),
+def commit_created_kernel(counts: wp.array2d(dtype=wp.int32), nzones: int,
+                          ictl: wp.array(dtype=wp.int32), new_range: wp.array(dtype=wp.int32),
+                          total: wp.array2d(dtype=wp.int64)):
+    """One thread: the k particles created this step join the count (ictl[I_NP] += k) and
+    take their ids (ictl[I_NEXT_IDP] += k); ``new_range`` = (first new index, k) for
+    :func:`fill_new_kernel`; the step's counts are added to ``total`` (read by the host
+    only at output times)."""
+    k = int(0)
+    for z in range(nzones):
+        k += counts[z, C_CREATED]
+        for c in range(NCOUNT):
+            total[z, c] = total[z, c] + wp.int64(counts[z, c])
+    new_range[0] = ictl[I_NP]
+    new_range[1] = k
+    ictl[I_NP] = ictl[I_NP] + k
+    ictl[I_NEXT_IDP] = ictl[I_NEXT_IDP] + k
+
+
+@wp.kernel
+def fill_new_kernel(new_range: wp.array(dtype=wp.int32), vel_m1: wp.array(dtype=wp.vec3),
                     rho_m1: wp.array(dtype=float), rho0: float):
-    """Verlet n-1 state of new particles: velocity 0, density rho0."""
-    k = wp.tid()
-    if k >= count:
+    """Verlet n-1 state of the new particles [start, start + k) of ``new_range``: velocity
+    0, density rho0 (launched over the capacity)."""
+    i = wp.tid()
+    if i < new_range[0] or i >= new_range[0] + new_range[1]:
         return
-    vel_m1[start + k] = wp.vec3(0.0, 0.0, 0.0)
-    rho_m1[start + k] = rho0
+    vel_m1[i] = wp.vec3(0.0, 0.0, 0.0)
+    rho_m1[i] = rho0
 
 
-__all__ = ["classify_kernel", "creation_flags_kernel", "create_kernel", "fill_new_kernel",
+@wp.kernel
+def zero_new_tau_kernel(new_range: wp.array(dtype=wp.int32),
+                        tau: wp.array(dtype=wp.spatial_vector)):
+    """SPS stress of the new particles [start, start + k) of ``new_range``: 0."""
+    i = wp.tid()
+    if i < new_range[0] or i >= new_range[0] + new_range[1]:
+        return
+    tau[i] = wp.spatial_vector()
+
+
+__all__ = ["classify_kernel", "creation_flags_kernel", "create_kernel", "commit_created_kernel",
+           "fill_new_kernel", "zero_new_tau_kernel",
            "NCOUNT", "assign_zones_kernel", "buffer_analytic_kernel", "extrapolate_kernel",
            "gauge_kernel", "constrain_motion_kernel", "box_outside_distance"]

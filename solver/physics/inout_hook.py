@@ -48,8 +48,8 @@ class SolverHook:
     """Adapter between :class:`InOut` and the solver's ``Simulation`` (see run.py)."""
 
     def __init__(self, sim):
-        from ..state import I_NEXT_IDP, I_NP
-        self._I_NP, self._I_NEXT_IDP = I_NP, I_NEXT_IDP
+        from ..state import I_NEXT_IDP
+        self._I_NEXT_IDP = I_NEXT_IDP
         self.sim = sim
         self.io = InOut.from_case(sim.case, device=sim.device, kernel=int(sim.cfg.kernel),
                                   domain=(sim.pointmin, sim.pointmax))
@@ -77,6 +77,7 @@ class SolverHook:
             self._remember_positions(sim, n)
         for line in self.io.config_lines():
             sim.log(line)
+        self._n_bound = sim.n()
 
     # the solver's arrays -------------------------------------------------------------
     def _host(self, n, names):
@@ -109,29 +110,32 @@ class SolverHook:
     # hook calls ----------------------------------------------------------------------
     def step(self, sim, t_next, dt):
         """After the particle update, before the division: create, remove, convert (on the
-        device, :meth:`InOut.step_device`)."""
-        # read once (step_device does not change ictl); a copy, as on the CPU device
-        # .numpy() is a view of the device array
-        ictl = sim.ictl.numpy().copy()
-        n = int(ictl[self._I_NP])
-        next_idp = int(ictl[self._I_NEXT_IDP])
+        device, :meth:`InOut.step_device`, which reads and advances the count in
+        ``sim.ictl`` there)."""
         if self.io.needs_motion_constraint:
+            n = sim.n()
             host = self._host(n, ("pos", "type"))
             self._constrain(sim, host, n, dt)
         P = sim.p
         self.io.measure_zsurf(P.pos, P.type, P.rho, sim.grid)
-        need = n + self.io.buffer_bound()
-        if need > sim.capacity:
-            sim.grow(self._capacity_for(need))       # keeps particles, flags and zones
+        self._ensure_capacity(sim)
         P, I = sim.p, sim.integ
         arrays = {"pos": P.pos, "vel": P.vel, "rho": P.rho, "idp": P.idp, "mk": P.mk,
                   "type": P.type, "excl": P.excl, "zone": P.zone,
                   "vel_m1": I.vel_m1 if self.verlet else None,
                   "rho_m1": I.rho_m1 if self.verlet else None, "tau": I.tau}
-        k = self.io.step_device(t_next, arrays, n, next_idp)
-        ictl[self._I_NP] = n + k
-        ictl[self._I_NEXT_IDP] = self.io.next_idp
-        sim.ictl.assign(ictl)
+        self.io.step_device(t_next, arrays, sim.ictl)
+        self._n_bound += self.io.buffer_bound()
+
+    def _ensure_capacity(self, sim):
+        """Room for the particles one step may create (``buffer_bound``), judged from a host
+        bound of n: the count at its last host read plus ``buffer_bound`` per step since
+        (the division only removes).  n is read only when that bound does not fit."""
+        need = self.io.buffer_bound()
+        if self._n_bound + need > sim.capacity:
+            self._n_bound = sim.n()
+            if self._n_bound + need > sim.capacity:
+                sim.grow(self._capacity_for(self._n_bound + need))  # keeps particles, zones
 
     def _constrain(self, sim, host, n, dt):
         """Interpolated-velocity zones: buffer particles move along n only (§8.5).  The
@@ -194,7 +198,11 @@ class SolverHook:
 
     def summary(self) -> dict:
         """Counters per zone (lists: one entry per zone) and the zone state; the counters
-        "*_interval" cover the time since the previous call (one call per part)."""
+        "*_interval" cover the time since the previous call (one call per part).  Reads the
+        device counters and the count (output times only)."""
+        self.io.sync_counters()
+        self.io.next_idp = int(self.sim.ictl.numpy()[self._I_NEXT_IDP])
+        self._n_bound = self.sim.n()
         a = self.io.part_attrs()
         out = {}
         for k, v in a.items():

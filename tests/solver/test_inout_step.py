@@ -13,6 +13,7 @@ from sphsolver.kernels import kernel_w_np
 from sphsolver.neighbours import CellList
 from sphsolver.physics.inout import InOut, surface_from_gauge
 from sphsolver.physics.inout_points import pairs_within
+from sphsolver.state import I_NEXT_IDP, I_NP, ICTL_SIZE
 
 DP = 0.02
 H = 0.2
@@ -432,13 +433,18 @@ def test_device_step_matches_host_step(refilling):
         n = q["pos"].shape[0]
         A = _device_state(q, n + io_d.buffer_bound())
         next_idp = io_h.next_idp
-        io_d.next_idp = next_idp
+        ictl = np.zeros(ICTL_SIZE, dtype=np.int32)
+        ictl[I_NP], ictl[I_NEXT_IDP] = n, next_idp
+        ictl = wp.array(ictl, dtype=wp.int32, device="cpu")
         res = io_h.step(0.01 * step, q)
-        k = io_d.step_device(0.01 * step, A, n, next_idp)
+        io_d.step_device(0.01 * step, A, ictl)
+        k = int(ictl.numpy()[I_NP]) - n
         assert k == res.created
+        assert int(ictl.numpy()[I_NEXT_IDP]) == next_idp + k
+        counts = io_d.sync_counters()
         for name in ("created", "removed", "to_fluid", "to_buffer", "removed_input",
                      "removed_outflow", "removed_zsurf"):
-            assert np.array_equal(io_d.last_counts[name], res.counts[name]), name
+            assert np.array_equal(counts[name], res.counts[name]), name
         excl = A["excl"].numpy()[:n]
         assert np.array_equal(excl == 4, res.remove)
         assert np.array_equal(A["type"].numpy()[:n], res.new_type)
