@@ -219,6 +219,7 @@ class InOut(InOutRecords):
         self._w_counts_total = wp.zeros((nz, NCOUNT), dtype=wp.int64, device=dev)
         self._w_new_range = wp.zeros(2, dtype=wp.int32, device=dev)
         self._refill_created = np.zeros(nz, dtype=np.int64)
+        self._uploaded = {}
         self._w_profile_now = (wp.zeros(nz, dtype=wp.vec4, device=dev),
                                wp.zeros(nz, dtype=wp.vec4, device=dev),
                                wp.zeros(nz, dtype=float, device=dev),
@@ -490,7 +491,7 @@ class InOut(InOutRecords):
         A = arrays
         zs = self.zsurf_at(time)
         wzs = self._w_zs64
-        wzs.assign(np.minimum(zs, 1e300))
+        self._upload(wzs, np.minimum(zs, 1e300))
         cap = A["pos"].shape[0]
         if self._step_buf is None or self._step_buf[0].shape[0] < cap:
             self._step_buf = tuple(wp.zeros(cap, dtype=wp.int32, device=dev) for _ in range(3))
@@ -661,10 +662,10 @@ class InOut(InOutRecords):
             frac.append(f)
         dev = self.device
         wc0, wc1, wf, wzs = self._w_profile_now
-        wc0.assign(np.asarray(c0, dtype=np.float32))
-        wc1.assign(np.asarray(c1, dtype=np.float32))
-        wf.assign(np.asarray(frac, dtype=np.float32))
-        wzs.assign(np.minimum(zs, 3.0e38).astype(np.float32))
+        self._upload(wc0, np.asarray(c0, dtype=np.float32))
+        self._upload(wc1, np.asarray(c1, dtype=np.float32))
+        self._upload(wf, np.asarray(frac, dtype=np.float32))
+        self._upload(wzs, np.minimum(zs, 3.0e38).astype(np.float32))
         wp.launch(buffer_analytic_kernel, dim=n,
                   inputs=[pos, zone, n, self.w_dir, self.w_vel_on, self.w_profile, wc0, wc1,
                           wf, self.w_refill, self.w_rho_mode, wzs, float(self.rho0),
@@ -691,6 +692,16 @@ class InOut(InOutRecords):
             wp.copy(vel, wp.array(vnp, dtype=wp.vec3, device=dev), count=n)
         for v2, r2 in also:
             self._copy_buffer_values(zone, n, vel, rho, v2, r2)
+
+    def _upload(self, arr, values: np.ndarray):
+        """Writes the host ``values`` of a zone array to the device array ``arr`` only when
+        they differ from the last ones written there: values constant in time (a fixed
+        zsurf, a uniform velocity) cost no host-to-device copy per step."""
+        last = self._uploaded.get(id(arr))
+        if last is not None and last[0] is arr and last[1].tobytes() == values.tobytes():
+            return
+        arr.assign(values)
+        self._uploaded[id(arr)] = (arr, values.copy())
 
     def _copy_buffer_values(self, zone, n, vel, rho, vel2, rho2):
         wp.launch(_copy_buffer_kernel, dim=n, inputs=[zone, n, vel, rho, vel2, rho2],
