@@ -220,6 +220,7 @@ class InOut(InOutRecords):
         self._w_new_range = wp.zeros(2, dtype=wp.int32, device=dev)
         self._refill_created = np.zeros(nz, dtype=np.int64)
         self._uploaded = {}
+        self._w_host_count = wp.zeros(1, dtype=wp.int32, device=dev)
         self._w_profile_now = (wp.zeros(nz, dtype=wp.vec4, device=dev),
                                wp.zeros(nz, dtype=wp.vec4, device=dev),
                                wp.zeros(nz, dtype=float, device=dev),
@@ -623,31 +624,44 @@ class InOut(InOutRecords):
         return pp[ok] - z.direction * dmax[ok].astype(np.float64)[:, None]
 
     # ------------------------------------------------------------------ buffer data
-    def _ensure_zone_buffer(self, n):
-        if self._zone_buf is None or self._zone_buf.shape[0] < n:
-            self._zone_buf = wp.zeros(max(n, 16) * 2, dtype=wp.int32, device=self.device)
+    def _ensure_zone_buffer(self, size):
+        if self._zone_buf is None or self._zone_buf.shape[0] < size:
+            self._zone_buf = wp.zeros(max(size, 16), dtype=wp.int32, device=self.device)
         return self._zone_buf
 
-    def assign_zones(self, pos, ptype, n=None):
-        """Zone index (int32 Warp array, -1 for non-buffer particles) of every particle."""
-        n = pos.shape[0] if n is None else int(n)
-        zone = self._ensure_zone_buffer(n)
-        if n:
-            wp.launch(assign_zones_kernel, dim=n,
-                      inputs=[pos, ptype, n, self.nz, self.w_lo, self.w_hi, zone],
+    def _launch_count(self, arr, n, count):
+        """(launch dimension, device count array): the solver passes ``count``, a device
+        int32 array whose entry 0 is n (a view of its ``ictl``), and the kernels run over
+        the capacity ``arr.shape[0]`` without a host read; otherwise n (host, default the
+        array length) is written to a device word (only when it changes)."""
+        if count is not None:
+            return arr.shape[0], count
+        n = arr.shape[0] if n is None else int(n)
+        self._upload(self._w_host_count, np.array([n], dtype=np.int32))
+        return n, self._w_host_count
+
+    def assign_zones(self, pos, ptype, n=None, count=None):
+        """Zone index (int32 Warp array, -1 for non-buffer particles) of the particles
+        [0, n) (``count``: n on the device, see :meth:`_launch_count`)."""
+        dim, count = self._launch_count(pos, n, count)
+        zone = self._ensure_zone_buffer(dim)
+        if dim:
+            wp.launch(assign_zones_kernel, dim=dim,
+                      inputs=[pos, ptype, count, self.nz, self.w_lo, self.w_hi, zone],
                       device=self.device)
         return zone
 
     def update_buffer(self, time, pos, vel, rho, ptype, grid=None, sorted_index=False,
-                      also=(), n=None):
-        """§8.4 step 5 on the device (see the module docstring).  ``grid`` is the solver's
+                      also=(), n=None, count=None):
+        """§8.4 step 5 on the device (see the module docstring) for the particles [0, n)
+        (``count``: n on the device, see :meth:`_launch_count`).  ``grid`` is the solver's
         CellGrid of the current positions; ``sorted_index``: True when the grid's
         ``sorted_index`` maps cell order to the arrays' order (arrays not physically
         sorted), False when the arrays are in cell order."""
-        n = pos.shape[0] if n is None else int(n)
-        if n == 0:
+        dim, count = self._launch_count(pos, n, count)
+        if dim == 0:
             return
-        zone = self.assign_zones(pos, ptype, n)
+        zone = self.assign_zones(pos, ptype, count=count)
         zs = self.zsurf_at(time)
         c0, c1, frac = [], [], []
         for z in self.zones:
@@ -666,32 +680,37 @@ class InOut(InOutRecords):
         self._upload(wc1, np.asarray(c1, dtype=np.float32))
         self._upload(wf, np.asarray(frac, dtype=np.float32))
         self._upload(wzs, np.minimum(zs, 3.0e38).astype(np.float32))
-        wp.launch(buffer_analytic_kernel, dim=n,
-                  inputs=[pos, zone, n, self.w_dir, self.w_vel_on, self.w_profile, wc0, wc1,
-                          wf, self.w_refill, self.w_rho_mode, wzs, float(self.rho0),
+        wp.launch(buffer_analytic_kernel, dim=dim,
+                  inputs=[pos, zone, count, self.w_dir, self.w_vel_on, self.w_profile, wc0,
+                          wc1, wf, self.w_refill, self.w_rho_mode, wzs, float(self.rho0),
                           float(self.hydro_k), float(self.inv_gamma), vel, rho], device=dev)
         if self.needs_extrapolation:
             if grid is None:
                 raise ValueError("update_buffer needs the cell grid for extrapolated zones")
-            wp.launch(extrapolate_kernel, dim=n,
-                      inputs=[grid, 1 if sorted_index else 0, pos, ptype, zone, n,
+            wp.launch(extrapolate_kernel, dim=dim,
+                      inputs=[grid, 1 if sorted_index else 0, pos, ptype, zone, count,
                               self.w_plane, self.w_dir, self.w_do_rho, self.w_do_vel,
                               wp.float64(self.config.determ_limit), float(self.h),
                               self.kernel, self.dim, float(self.mass), self.w_images,
                               int(self.w_images.shape[0]), self.w_dom[0], self.w_dom[1],
                               vel, rho], device=dev)
         if self.needs_motion_constraint:
-            znp = zone[:n].numpy()
-            pnp = pos[:n].numpy()
-            vnp = vel[:n].numpy().copy()
-            for i, z in enumerate(self.zones):
-                if z.velocity.mode == VEL_INTERPOLATED:
-                    sel = znp == i
-                    if sel.any():
-                        vnp[sel] = z.velocity.grid.interpolate(time, pnp[sel])
-            wp.copy(vel, wp.array(vnp, dtype=wp.vec3, device=dev), count=n)
+            self._interpolated_velocity(time, pos, vel, zone, int(count.numpy()[0]))
         for v2, r2 in also:
-            self._copy_buffer_values(zone, n, vel, rho, v2, r2)
+            wp.launch(_copy_buffer_kernel, dim=dim, inputs=[zone, count, vel, rho, v2, r2],
+                      device=dev)
+
+    def _interpolated_velocity(self, time, pos, vel, zone, n):
+        """Buffer velocity of interpolated-velocity zones from their grid data (host)."""
+        znp = zone[:n].numpy()
+        pnp = pos[:n].numpy()
+        vnp = vel[:n].numpy().copy()
+        for i, z in enumerate(self.zones):
+            if z.velocity.mode == VEL_INTERPOLATED:
+                sel = znp == i
+                if sel.any():
+                    vnp[sel] = z.velocity.grid.interpolate(time, pnp[sel])
+        wp.copy(vel, wp.array(vnp, dtype=wp.vec3, device=self.device), count=n)
 
     def _upload(self, arr, values: np.ndarray):
         """Writes the host ``values`` of a zone array to the device array ``arr`` only when
@@ -703,18 +722,14 @@ class InOut(InOutRecords):
         arr.assign(values)
         self._uploaded[id(arr)] = (arr, values.copy())
 
-    def _copy_buffer_values(self, zone, n, vel, rho, vel2, rho2):
-        wp.launch(_copy_buffer_kernel, dim=n, inputs=[zone, n, vel, rho, vel2, rho2],
-                  device=self.device)
-
     def constrain_motion(self, pos_before, pos_after, ptype, n=None):
         """Buffer particles of interpolated-velocity zones move along n only (§8.5)."""
         if not self.needs_motion_constraint:
             return
-        n = pos_after.shape[0] if n is None else int(n)
-        zone = self.assign_zones(pos_before, ptype, n)
-        wp.launch(constrain_motion_kernel, dim=n,
-                  inputs=[pos_before, pos_after, zone, n, self.w_normal_only, self.w_dir],
+        dim, count = self._launch_count(pos_after, n, None)
+        zone = self.assign_zones(pos_before, ptype, count=count)
+        wp.launch(constrain_motion_kernel, dim=dim,
+                  inputs=[pos_before, pos_after, zone, count, self.w_normal_only, self.w_dir],
                   device=self.device)
 
     def _gauge_points(self, z):
@@ -772,11 +787,11 @@ class InOut(InOutRecords):
 
 
 @wp.kernel
-def _copy_buffer_kernel(zone: wp.array(dtype=wp.int32), n: int, vel: wp.array(dtype=wp.vec3),
-                        rho: wp.array(dtype=float), vel2: wp.array(dtype=wp.vec3),
-                        rho2: wp.array(dtype=float)):
+def _copy_buffer_kernel(zone: wp.array(dtype=wp.int32), count: wp.array(dtype=wp.int32),
+                        vel: wp.array(dtype=wp.vec3), rho: wp.array(dtype=float),
+                        vel2: wp.array(dtype=wp.vec3), rho2: wp.array(dtype=float)):
     i = wp.tid()
-    if i >= n:
+    if i >= count[0]:
         return
     if zone[i] >= 0:
         vel2[i] = vel[i]

@@ -51,10 +51,12 @@ def box_outside_distance(p: wp.vec3d, lo: wp.vec3d, hi: wp.vec3d) -> wp.float64:
 
 @wp.kernel
 def assign_zones_kernel(pos: wp.array(dtype=wp.vec3d), ptype: wp.array(dtype=Any),
-                        n: int, nzones: int, box_lo: wp.array(dtype=wp.vec3d),
-                        box_hi: wp.array(dtype=wp.vec3d), zone: wp.array(dtype=wp.int32)):
+                        count: wp.array(dtype=wp.int32), nzones: int,
+                        box_lo: wp.array(dtype=wp.vec3d), box_hi: wp.array(dtype=wp.vec3d),
+                        zone: wp.array(dtype=wp.int32)):
+    """zone[i] for the particles i < count[0] (launched over the capacity)."""
     i = wp.tid()
-    if i >= n:
+    if i >= count[0]:
         return
     if int(ptype[i]) != TYPE_BUFFER:
         zone[i] = -1
@@ -71,7 +73,7 @@ def assign_zones_kernel(pos: wp.array(dtype=wp.vec3d), ptype: wp.array(dtype=Any
 
 @wp.kernel
 def buffer_analytic_kernel(pos: wp.array(dtype=wp.vec3d), zone: wp.array(dtype=wp.int32),
-                           n: int, direction: wp.array(dtype=wp.vec3d),
+                           count: wp.array(dtype=wp.int32), direction: wp.array(dtype=wp.vec3d),
                            vel_on: wp.array(dtype=wp.int32), profile: wp.array(dtype=wp.int32),
                            c0: wp.array(dtype=wp.vec4), c1: wp.array(dtype=wp.vec4),
                            tfrac: wp.array(dtype=float), refilling: wp.array(dtype=wp.int32),
@@ -79,9 +81,9 @@ def buffer_analytic_kernel(pos: wp.array(dtype=wp.vec3d), zone: wp.array(dtype=w
                            rho0: float, hydro_k: float, inv_gamma: float,
                            vel: wp.array(dtype=wp.vec3), rho: wp.array(dtype=float)):
     """vel_on[z]: 1 when the zone's velocity is fixed/variable; tfrac[z] in [0,1] between
-    the profiles c0 and c1; hydro_k = rho0 |g_z| / B."""
+    the profiles c0 and c1; hydro_k = rho0 |g_z| / B; particles i < count[0]."""
     i = wp.tid()
-    if i >= n:
+    if i >= count[0]:
         return
     z = zone[i]
     if z < 0:
@@ -172,7 +174,8 @@ def store_extrapolated(i: int, dim: int, determ_limit: wp.float64, cr: int, cv: 
 
 @wp.kernel
 def extrapolate_kernel(grid: CellGrid, use_sorted_index: int, pos: wp.array(dtype=wp.vec3d),
-                       ptype: wp.array(dtype=Any), zone: wp.array(dtype=wp.int32), n: int,
+                       ptype: wp.array(dtype=Any), zone: wp.array(dtype=wp.int32),
+                       count: wp.array(dtype=wp.int32),
                        plane_point: wp.array(dtype=wp.vec3d),
                        direction: wp.array(dtype=wp.vec3d),
                        do_rho: wp.array(dtype=wp.int32), do_vel: wp.array(dtype=wp.int32),
@@ -181,9 +184,10 @@ def extrapolate_kernel(grid: CellGrid, use_sorted_index: int, pos: wp.array(dtyp
                        dom_lo: wp.vec3d, dom_hi: wp.vec3d,
                        vel: wp.array(dtype=wp.vec3), rho: wp.array(dtype=float)):
     """Ghost-node extrapolation for buffer particles (zone >= 0); reads only normal fluid
-    neighbours, so writing the buffer particles' own values in place is safe."""
+    neighbours, so writing the buffer particles' own values in place is safe; particles
+    i < count[0]."""
     i = wp.tid()
-    if i >= n:
+    if i >= count[0]:
         return
     z = zone[i]
     if z < 0:
@@ -310,10 +314,11 @@ def gauge_kernel(grid: CellGrid, use_sorted_index: int, pos: wp.array(dtype=wp.v
 @wp.kernel
 def constrain_motion_kernel(pos_before: wp.array(dtype=wp.vec3d),
                             pos_after: wp.array(dtype=wp.vec3d), zone: wp.array(dtype=wp.int32),
-                            n: int, normal_only: wp.array(dtype=wp.int32),
+                            count: wp.array(dtype=wp.int32),
+                            normal_only: wp.array(dtype=wp.int32),
                             direction: wp.array(dtype=wp.vec3d)):
     i = wp.tid()
-    if i >= n:
+    if i >= count[0]:
         return
     z = zone[i]
     if z < 0:

@@ -48,8 +48,8 @@ class SolverHook:
     """Adapter between :class:`InOut` and the solver's ``Simulation`` (see run.py)."""
 
     def __init__(self, sim):
-        from ..state import I_NEXT_IDP
-        self._I_NEXT_IDP = I_NEXT_IDP
+        from ..state import I_NEXT_IDP, I_NP
+        self._I_NP, self._I_NEXT_IDP = I_NP, I_NEXT_IDP
         self.sim = sim
         self.io = InOut.from_case(sim.case, device=sim.device, kernel=int(sim.cfg.kernel),
                                   domain=(sim.pointmin, sim.pointmax))
@@ -186,15 +186,16 @@ class SolverHook:
         self.update_buffer(sim, grid, float(sim.tctl.numpy()[T_T]))
 
     def update_buffer(self, sim, grid, t_next):
-        """After the division: buffer velocity/density (analytic, extrapolated)."""
-        n = sim.n()
+        """After the division: buffer velocity/density (analytic, extrapolated), over the
+        capacity with the count read on the device (``sim.ictl[I_NP]``)."""
         also = [(sim.integ.vel_m1, sim.integ.rho_m1)] if self.verlet else []
+        count = sim.ictl[self._I_NP:self._I_NP + 1]
         self.io.update_buffer(t_next, sim.p.pos, sim.p.vel, sim.p.rho, sim.p.type, grid=grid,
-                              sorted_index=False, also=also, n=n)
-        if sim.p.zone is not None and n:
-            wp.copy(sim.p.zone, self.io._zone_buf, count=n)
+                              sorted_index=False, also=also, count=count)
+        if sim.p.zone is not None:
+            wp.copy(sim.p.zone, self.io._zone_buf, count=sim.p.zone.shape[0])
         if self.io.needs_motion_constraint:
-            self._remember_positions(sim, n)
+            self._remember_positions(sim, sim.n())
 
     def summary(self) -> dict:
         """Counters per zone (lists: one entry per zone) and the zone state; the counters
