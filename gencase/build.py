@@ -237,7 +237,9 @@ class Case:
         pmin, dpv = self.lattice_origin, dp
 
         def roundpos(axis):
-            return lambda v: float(pmin[axis] + math.floor((v - pmin[axis]) / dpv + 0.5 + 1e-6) * dpv)
+            # the node nearest to v, rounded as GenCase rounds (no tolerance: roundposy(0.7)
+            # with pointmin -0.08 and dp 0.008 is 0.696, 97.4999... nodes up; Spheric2Dam_02M)
+            return lambda v: float(pmin[axis] + math.floor((v - pmin[axis]) / dpv + 0.5) * dpv)
         self.vars.extra_funcs.update({"roundposx": roundpos(0), "roundposy": roundpos(1),
                                       "roundposz": roundpos(2)})
 

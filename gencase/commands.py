@@ -470,15 +470,16 @@ def h_drawbox(self, node):
         raise self.err(node, "<drawbox> needs a <point>", "<point x= y= z= /> and <size>")
     p0 = self.xyz(pn)
     if node.find("size") is not None:
-        p1 = p0 + self.xyz(node.find("size"))
+        size = self.xyz(node.find("size"))
     elif node.find("endpoint") is not None:
-        p1 = self.xyz(node.find("endpoint"))
+        size = self.xyz(node.find("endpoint")) - p0
     else:
         raise self.err(node, "<drawbox> needs <size> or <endpoint>",
                        "<size x= y= z= /> or <endpoint x= y= z= />")
     layers = self.layers(node)
     mode = self.drawmode
-    lo0, hi0 = np.minimum(p0, p1), np.maximum(p0, p1)
+    dp = self.canvas.dp
+    lo0, hi0 = shapes.box_layer_corners(p0, size, None, 0.0, dp)
     if self.freedraw:
         if faces is None:
             a, b = self.transform(lo0)[0], self.transform(hi0)[0]
@@ -488,13 +489,13 @@ def h_drawbox(self, node):
         if self.keep_shapes:
             self.record(self.transform(_box_triangles(lo0, hi0, faces, L * self.canvas.dp)
                                        .reshape(-1, 3)).reshape(-1, 3, 3))
-        if self.axis_aligned():
-            ta, tb = self.transform(lo0)[0], self.transform(hi0)[0]
-            self.paint(lambda g, ta=ta, tb=tb, L=L: shapes.box_mask(g, ta, tb, mode, faces, L))
+        corners = shapes.box_layer_corners(p0, size, faces, L, dp)
+        if corners is None:
             continue
-        off = L * self.canvas.dp
-        a, b = lo0 - off, hi0 + off
-        if np.any(b < a):
+        a, b = corners
+        if self.axis_aligned():
+            ta, tb = self.transform(a)[0], self.transform(b)[0]
+            self.paint(lambda g, ta=ta, tb=tb: shapes.box_mask(g, ta, tb, mode, faces))
             continue
         corners = np.array([[x, y, z] for x in (a[0], b[0]) for y in (a[1], b[1])
                             for z in (a[2], b[2])])

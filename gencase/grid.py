@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
-SNAP_EPS = 1e-6      # in units of dp: "halves round up" robust to binary rounding
+SNAP_EPS = 1e-6      # in units of dp: bounds of index ranges robust to binary rounding
 
 
 class Grid:
@@ -26,9 +26,12 @@ class Grid:
 
     # index <-> position
     def snap(self, p):
-        """The index of the nearest node (halves towards +inf), not clipped."""
+        """The index of the nearest node, not clipped: floor((p - origin)/dp + 1/2) in double
+        precision with no tolerance, as GenCase rounds, so a position half way between two
+        nodes goes the way its binary rounding takes it (0.475 from -0.3 by 0.05 is
+        15.4999...: down; 61_half_nodes)."""
         p = np.asarray(p, dtype=np.float64)
-        return np.floor((p - self.origin) / self.dp + 0.5 + SNAP_EPS).astype(np.int64)
+        return np.floor((p - self.origin) / self.dp + 0.5).astype(np.int64)
 
     def index_floor(self, p):
         return np.floor((np.asarray(p, dtype=np.float64) - self.origin) / self.dp

@@ -9,8 +9,11 @@ Rules (tests/data/conformance/README.md and the probes):
   draw mode ``full`` gives every node of the snapped box, ``face`` the shell, ``solid``
   (GenCase's default) the nodes strictly inside plus the nodes of the boundary within half
   a node of the vertical plane through the diagonal (xmax, ymin)-(xmin, ymax), ``wire`` the
-  12 edges plus the diagonals of top and bottom; ``<layers>`` move each face along its
-  normal only (a solid box grows or shrinks);
+  12 edges plus the diagonals of top and bottom; a ``<layers>`` layer moves each face drawn
+  along its normal and stretches it to meet the layers of the adjacent faces drawn (a solid
+  box grows or shrinks); a position snaps by round((x - pointmin)/dp) in double precision,
+  with no tolerance, so a corner that lies half way between nodes goes the way its binary
+  rounding takes it;
 - spheres: centre and radius snap to the lattice; the surface is the shell of nodes within
   0.6 dp of the radius; ``full`` = inside or on the surface, ``solid`` = within the radius
   (compared exactly), ``wire`` = the wire of the bounding box;
@@ -49,6 +52,30 @@ FACE_AXIS = {"left": (0, 0), "right": (0, 1), "front": (1, 0), "back": (1, 1),
              "bottom": (2, 0), "top": (2, 1)}
 
 
+def box_layer_corners(point, size, faces, layer, dp):
+    """The corners of one ``<layers>`` layer of a box given by its point and size, with
+    GenCase's arithmetic (the rounding of halves depends on it: 09_box_layers,
+    60_layers_faces): the box is moved out by ``layer`` dp on the side of each face drawn
+    (every side of a solid box), so the layers of adjacent faces meet at their edges and
+    corners; the far corner is the moved point plus the grown size.  None when the layer
+    leaves nothing of a solid box."""
+    point = np.asarray(point, dtype=np.float64)
+    size = np.asarray(size, dtype=np.float64)
+    lo = np.where(size < 0, point + size, point)
+    size = np.abs(size)
+    off = layer * dp
+    low = np.full(3, off) if faces is None else np.zeros(3)
+    high = low.copy()
+    for f in faces or ():
+        axis, side = FACE_AXIS[f]
+        (high if side else low)[axis] = off
+    lo = lo - low
+    size = size + (low + high)
+    if faces is None and np.any(size < 0):
+        return None
+    return lo, lo + size
+
+
 def box_indices(grid, p0, p1):
     """Snapped inclusive index corners of the axis-aligned box with corners p0, p1."""
     a = grid.snap(np.minimum(p0, p1))
@@ -56,35 +83,11 @@ def box_indices(grid, p0, p1):
     return a, b
 
 
-def box_mask(grid, p0, p1, mode, faces, layer=0.0):
-    """Nodes of an axis-aligned box. mode: full|face|solid|wire; faces: set of face names
-    (used in face-like draws: when the boxfill is not solid).  ``layer`` (in dp, positive
-    outwards) moves each face along its normal only (09_box_layers); a solid box grows."""
-    if faces is None and layer:
-        off = layer * grid.dp
-        p0, p1 = np.minimum(p0, p1) - off, np.maximum(p0, p1) + off
-        if np.any(p1 < p0):
-            return None
-        layer = 0.0
+def box_mask(grid, p0, p1, mode, faces):
+    """Nodes of an axis-aligned box with corners p0, p1 (a layer's corners come from
+    :func:`box_layer_corners`). mode: full|face|solid|wire; faces: set of face names (used
+    in face-like draws: when the boxfill is not solid)."""
     a, b = box_indices(grid, p0, p1)
-    if faces is not None and layer:
-        lo_p, hi_p = np.minimum(p0, p1), np.maximum(p0, p1)
-        parts = []
-        for f in faces:
-            axis, side = FACE_AXIS[f]
-            fa, fb = a.copy(), b.copy()
-            if side == 0:
-                c = lo_p.copy()
-                c[axis] -= layer * grid.dp
-            else:
-                c = hi_p.copy()
-                c[axis] += layer * grid.dp
-            kc = grid.snap(c)[axis]
-            fa[axis] = fb[axis] = kc
-            r = grid.clip_range(fa, fb)
-            if r is not None:
-                parts.append((r[0], r[1], np.ones(tuple(r[1] - r[0] + 1), dtype=bool)))
-        return union(parts)
     r = grid.clip_range(a, b)
     if r is None:
         return None
