@@ -238,10 +238,8 @@ def convex_full_mask(grid, verts, faces_idx):
     for n, o in planes_of_hull(Vw, faces_idx):
         inside &= Pw @ n - o <= 0
     m = inside.reshape(tuple(hi - lo + 1))
-    t = SURF_DIST
-    for f in faces_idx:
-        for j in range(1, len(f) - 1):
-            _slab_triangle(V[[f[0], f[j], f[j + 1]]], lo, hi, m, t, grid, t)
+    fan = [V[[f[0], f[j], f[j + 1]]] for f in faces_idx for j in range(1, len(f) - 1)]
+    _slab_triangles(np.array(fan), lo, hi, m, SURF_DIST, grid, SURF_DIST)
     return lo, hi, m
 
 
@@ -380,62 +378,94 @@ def triangles_surface_mask(grid, tris, surf=None):
         return None
     lo, hi = r
     m = np.zeros(tuple(hi - lo + 1), dtype=bool)
-    t = SURF_DIST
-    for T in K:
-        _slab_triangle(T, lo, hi, m, t, grid, t)
+    _slab_triangles(K, lo, hi, m, SURF_DIST, grid, SURF_DIST)
     if not m.any():
         return None
     return lo, hi, m
 
 
-def _slab_triangle(T, lo, hi, m, t, grid, delta):
-    """Marks the nodes of one snapped triangle T (index units): those within t of its plane
-    (world coordinates, no tolerance: ties go as the positions' rounding takes them) whose
-    projection on the plane is closer than delta to the triangle (strictly: a projection
-    exactly delta off an edge is out)."""
-    nrm = np.cross(T[1] - T[0], T[2] - T[0])
-    nn = np.linalg.norm(nrm)
+CANDIDATES_PER_BATCH = 2_000_000   # nodes tested at once by _slab_triangles (memory bound)
+
+
+def _slab_triangles(Ts, lo, hi, m, t, grid, delta):
+    """Marks the nodes of snapped triangles Ts (N,3,3, index units): those within t of a
+    triangle's plane (world coordinates, no tolerance: ties go as the positions' rounding
+    takes them) whose projection on the plane is closer than delta to the triangle
+    (strictly: a projection exactly delta off an edge is out).  Vectorised over triangles
+    and nodes, in batches of about CANDIDATES_PER_BATCH nodes."""
+    Ts = np.asarray(Ts, dtype=np.float64).reshape(-1, 3, 3)
+    nrm = np.cross(Ts[:, 1] - Ts[:, 0], Ts[:, 2] - Ts[:, 0])
+    nn = np.sqrt(_rowdot(nrm, nrm))
+    for T in Ts[nn == 0]:
+        _slab_segment(T, lo, hi, m, t, grid, delta)
+    Ts, nrm, nn = Ts[nn > 0], nrm[nn > 0], nn[nn > 0]
+    if len(Ts) == 0:
+        return
     r = max(t, delta) + 1
-    tlo = np.maximum(np.floor(T.min(0) - r).astype(np.int64), lo)
-    thi = np.minimum(np.ceil(T.max(0) + r).astype(np.int64), hi)
-    if np.any(thi < tlo):
-        return
-    if nn == 0:
-        ax = [np.arange(tlo[d], thi[d] + 1) for d in range(3)]
-        P = np.stack(np.meshgrid(*ax, indexing="ij"), -1).reshape(-1, 3).astype(np.float64)
-    else:
-        # candidates: along the lattice axis c closest to the normal, the few nodes of each
-        # column around the plane (the slab is at most t/|n_c| <= 1.04 nodes thick there),
-        # so a large oblique triangle costs its area, not its bounding box
-        un = nrm / nn
-        c = int(np.argmax(np.abs(un)))
-        a, b = [q for q in range(3) if q != c]
-        ia = np.arange(tlo[a], thi[a] + 1, dtype=np.float64)
-        ib = np.arange(tlo[b], thi[b] + 1, dtype=np.float64)
-        IA, IB = np.meshgrid(ia, ib, indexing="ij")
-        IA, IB = IA.ravel(), IB.ravel()
-        cval = T[0, c] - (un[a] * (IA - T[0, a]) + un[b] * (IB - T[0, b])) / un[c]
-        half = t / abs(un[c]) + 1.0
-        k0 = np.maximum(np.ceil(cval - half), tlo[c]).astype(np.int64)
-        k1 = np.minimum(np.floor(cval + half), thi[c]).astype(np.int64)
-        span = np.maximum(k1 - k0 + 1, 0)
-        rep = np.repeat(np.arange(span.size), span)
-        kc = k0[rep] + (np.arange(rep.size) - np.repeat(np.cumsum(span) - span, span))
-        P = np.empty((rep.size, 3))
-        P[:, a] = IA[rep]
-        P[:, b] = IB[rep]
-        P[:, c] = kc
-    if nn == 0:
-        d = point_triangle_distance(grid.origin + P * grid.dp, grid.origin + T * grid.dp)
-        k = P[d <= t * grid.dp].astype(np.int64) - lo
-        m[k[:, 0], k[:, 1], k[:, 2]] = True
-        return
-    Tw = grid.origin + T * grid.dp
-    nw = np.cross(Tw[1] - Tw[0], Tw[2] - Tw[0])
-    nw = nw / np.linalg.norm(nw)
+    tlo = np.maximum(np.floor(Ts.min(1) - r).astype(np.int64), lo)
+    thi = np.minimum(np.ceil(Ts.max(1) + r).astype(np.int64), hi)
+    ok = np.all(thi >= tlo, axis=1)
+    Ts, nrm, nn, tlo, thi = Ts[ok], nrm[ok], nn[ok], tlo[ok], thi[ok]
+    un = nrm / nn[:, None]
+    # candidates: along the lattice axis c closest to the normal, the few nodes of each
+    # column around the plane (the slab is at most t/|n_c| <= 1.04 nodes thick there), so
+    # a large oblique triangle costs its area, not its bounding box
+    c = np.argmax(np.abs(un), axis=1)
+    ab = np.array([[1, 2], [0, 2], [0, 1]])[c]
+    rows = np.arange(len(Ts))
+    na = thi[rows, ab[:, 0]] - tlo[rows, ab[:, 0]] + 1
+    nb = thi[rows, ab[:, 1]] - tlo[rows, ab[:, 1]] + 1
+    ncol = na * nb
+    # a column holds at most 2*(t/|n_c| + 1) + 1 <= 5 candidates: batches by columns
+    cum = np.cumsum(na * nb)
+    per = max(1, CANDIDATES_PER_BATCH // 5)
+    cuts = np.searchsorted(cum, np.arange(per, cum[-1], per), side="right")
+    edges = np.unique(np.concatenate([[0], cuts, [len(Ts)]]))
+    for s0, s1 in zip(edges[:-1], edges[1:]):
+        sl = slice(int(s0), int(s1))
+        _slab_batch(Ts[sl], un[sl], c[sl], ab[sl], tlo[sl], thi[sl], na[sl], nb[sl], lo, m,
+                    t, grid, delta)
+
+
+def _rowdot(u, v):
+    """Row-wise dot product of (n,3) arrays, summed in x, y, z order."""
+    return u[..., 0] * v[..., 0] + u[..., 1] * v[..., 1] + u[..., 2] * v[..., 2]
+
+
+def _slab_batch(Ts, un, c, ab, tlo, thi, na, nb, lo, m, t, grid, delta):
+    """_slab_triangles on a batch: un the unit normals, c the axis closest to each normal
+    and ab the two others, tlo..thi the index boxes, na x nb the columns of each box."""
+    ncol = na * nb
+    tri = np.repeat(np.arange(len(Ts)), ncol)
+    local = np.arange(tri.size) - np.repeat(np.cumsum(ncol) - ncol, ncol)
+    a, b = ab[tri, 0], ab[tri, 1]
+    cc = c[tri]
+    ia = (tlo[tri, a] + local // nb[tri]).astype(np.float64)
+    ib = (tlo[tri, b] + local % nb[tri]).astype(np.float64)
+    T0 = Ts[tri, 0]
+    ua, ub, uc = un[tri, a], un[tri, b], un[tri, cc]
+    cval = T0[np.arange(tri.size), cc] - (ua * (ia - T0[np.arange(tri.size), a])
+                                          + ub * (ib - T0[np.arange(tri.size), b])) / uc
+    half = t / np.abs(uc) + 1.0
+    k0 = np.maximum(np.ceil(cval - half), tlo[tri, cc]).astype(np.int64)
+    k1 = np.minimum(np.floor(cval + half), thi[tri, cc]).astype(np.int64)
+    span = np.maximum(k1 - k0 + 1, 0)
+    rep = np.repeat(np.arange(span.size), span)
+    kc = k0[rep] + (np.arange(rep.size) - np.repeat(np.cumsum(span) - span, span))
+    P = np.empty((rep.size, 3))
+    n = np.arange(rep.size)
+    P[n, a[rep]] = ia[rep]
+    P[n, b[rep]] = ib[rep]
+    P[n, cc[rep]] = kc
+    ptri = tri[rep]
+    Tw = grid.origin + Ts * grid.dp
+    nw = np.cross(Tw[:, 1] - Tw[:, 0], Tw[:, 2] - Tw[:, 0])
+    nw = nw / np.sqrt(_rowdot(nw, nw))[:, None]
     Pw = grid.origin + P * grid.dp
-    sd = (Pw - Tw[0]) @ nw
-    ed = point_triangle_distance(Pw - sd[:, None] * nw, Tw)
+    W = Tw[ptri]
+    npt = nw[ptri]
+    sd = _rowdot(Pw - W[:, 0], npt)
+    ed = point_triangle_distance(Pw - sd[:, None] * npt, W)
     # in the plane the bound is strict: a node exactly delta off an edge (a tie of the
     # lattice geometry, e.g. 0.6 dp from a 3-4-5 edge) is out, whatever the rounding of ed
     # (17_prism: the nodes in a cap 0.6 dp off the slanted edge follow the slanted face's
@@ -445,16 +475,33 @@ def _slab_triangle(T, lo, hi, m, t, grid, delta):
     m[k[:, 0], k[:, 1], k[:, 2]] = True
 
 
+def _slab_segment(T, lo, hi, m, t, grid, delta):
+    """A triangle degenerate to a segment or a point (a face seen edge-on in a 2-D case):
+    the nodes within t of it."""
+    r = max(t, delta) + 1
+    tlo = np.maximum(np.floor(T.min(0) - r).astype(np.int64), lo)
+    thi = np.minimum(np.ceil(T.max(0) + r).astype(np.int64), hi)
+    if np.any(thi < tlo):
+        return
+    ax = [np.arange(tlo[d], thi[d] + 1) for d in range(3)]
+    P = np.stack(np.meshgrid(*ax, indexing="ij"), -1).reshape(-1, 3).astype(np.float64)
+    d = point_triangle_distance(grid.origin + P * grid.dp, grid.origin + T * grid.dp)
+    k = P[d <= t * grid.dp].astype(np.int64) - lo
+    m[k[:, 0], k[:, 1], k[:, 2]] = True
+
+
 def point_triangle_distance(P, tri):
-    """Distance of points P (N,3) to a triangle (3,3) (Ericson's closest point)."""
-    a, b, c = tri
+    """Distance of points P (N,3) to a triangle (3,3), or each to its own triangle
+    (N,3,3) (Ericson's closest point)."""
+    tri = np.asarray(tri, dtype=np.float64)
+    a, b, c = tri[..., 0, :], tri[..., 1, :], tri[..., 2, :]
     ab, ac = b - a, c - a
     ap = P - a
-    d1, d2 = ap @ ab, ap @ ac
+    d1, d2 = _rowdot(ap, ab), _rowdot(ap, ac)
     bp = P - b
-    d3, d4 = bp @ ab, bp @ ac
+    d3, d4 = _rowdot(bp, ab), _rowdot(bp, ac)
     cp = P - c
-    d5, d6 = cp @ ab, cp @ ac
+    d5, d6 = _rowdot(cp, ab), _rowdot(cp, ac)
     va = d3 * d6 - d5 * d4
     vb = d5 * d2 - d1 * d6
     vc = d1 * d4 - d3 * d2
@@ -463,17 +510,19 @@ def point_triangle_distance(P, tri):
         v = np.where(denom != 0, vb / denom, 0.0)
         w = np.where(denom != 0, vc / denom, 0.0)
     closest = a + v[:, None] * ab + w[:, None] * ac
+
     # regions outside the triangle: clamp to the edges
-    def seg(p0, p1):
+    def seg_dist(p0, p1):
         e = p1 - p0
-        ee = e @ e
-        tt = np.clip(((P - p0) @ e) / ee if ee > 0 else np.zeros(len(P)), 0, 1)
-        return p0 + tt[:, None] * e
+        ee = _rowdot(e, e)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            tt = np.where(ee > 0, _rowdot(P - p0, e) / ee, 0.0)
+        q = P - (p0 + np.clip(tt, 0, 1)[:, None] * e)
+        return np.sqrt(_rowdot(q, q))
     inside = (va >= 0) & (vb >= 0) & (vc >= 0) & (denom > 0)
-    dist = np.linalg.norm(P - closest, axis=1)
-    de = np.minimum(np.minimum(np.linalg.norm(P - seg(a, b), axis=1),
-                               np.linalg.norm(P - seg(b, c), axis=1)),
-                    np.linalg.norm(P - seg(c, a), axis=1))
+    q = P - closest
+    dist = np.sqrt(_rowdot(q, q))
+    de = np.minimum(np.minimum(seg_dist(a, b), seg_dist(b, c)), seg_dist(c, a))
     return np.where(inside, dist, de)
 
 
