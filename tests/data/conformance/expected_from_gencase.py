@@ -9,9 +9,9 @@ NAME.bi4, NAME.xml and NAME.out (GenCase's printed log, saved by GenCase beside 
 read. OUT_DIR receives expected.json in the format check.py reads (counts per type and
 mk block, limits, constants, floating-body data, what GenCase printed), and either the
 full point list (expected_points.csv.gz, expected_rhop.csv.gz, expected_vel.csv.gz) or,
-with --hash (cases of 10^5 particles and more), a sha256 of the sorted positions rounded
-to dp/1000 (check.position_hash) and N sampled particles with their density
-(expected_samples.csv.gz).
+with --hash (large cases), a sha256 of the sorted positions rounded to dp/1000
+(check.position_hash) and N sampled particles with their density and, where GenCase set
+one, velocity (expected_samples.csv.gz).
 """
 import argparse
 import gzip
@@ -141,6 +141,9 @@ def build(out_dir, base, source_xml="case.xml", hash_mode=False, nsamples=300):
             sel[np.searchsorted(idp, [b["begin"], b["begin"] + b["count"] - 1])] = True
         header = "idp,x,y,z,mk,type,rhop"
         out = [r + [_g(float(v))] for r, v in zip(rows(sel), rhop[sel])]
+        if not exp["velocity"]["all_zero"]:
+            header += ",vx,vy,vz"
+            out = [r + [_g(float(c)) for c in v] for r, v in zip(out, vel[sel])]
         _write_csv(os.path.join(out_dir, "expected_samples.csv.gz"), header, out)
         exp["points"] = {"mode": "hash", "hash": position_hash(pos, mk, tp, origin, quantum),
                          "hash_origin": origin, "hash_quantum": quantum,
