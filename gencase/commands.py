@@ -600,9 +600,33 @@ def _erase_under_free(self, fn):
             g.paint(r[0], r[1], r[2], 0)
 
 
-def _add_free(self, P):
+FREE_CLEARANCE = 0.75   # dp: lattice nodes closer than this to a free-drawn round shape's
+#                         particle are removed (mdbc__05_FlowCylinder: 0.7485 dp removed,
+#                         0.7535 dp kept; the node at the centre of its rings stays)
+
+
+def _erase_near(self, P):
+    """Removes the lattice nodes within FREE_CLEARANCE dp of any of the points P (N,3)."""
     if not self.drawpoints or self.kind == "void" or len(P) == 0:
         return
+    steps = (-1, 0, 1)
+    for g in self.canvas.all_grids() or self.grids():
+        k0 = g.snap(P)
+        for off in [(a, b, c) for a in steps for b in steps for c in steps]:
+            k = k0 + np.array(off)
+            inside = np.all((k >= 0) & (k < g.n), axis=1)
+            k = k[inside]
+            d = g.pos(k) - P[inside]
+            near = np.sqrt(d[:, 0] ** 2 + d[:, 1] ** 2 + d[:, 2] ** 2) < FREE_CLEARANCE * g.dp
+            k = k[near]
+            g.codes[k[:, 0], k[:, 1], k[:, 2]] = 0
+
+
+def _add_free(self, P, erase_near=False):
+    if not self.drawpoints or self.kind == "void" or len(P) == 0:
+        return
+    if erase_near:
+        _erase_near(self, P)
     code = self.current_mk()
     self.used_mk[code] = (self.kind, self.mknum)
     lo = self.canvas.pmin
@@ -626,38 +650,8 @@ def h_drawsphere(self, node):
     for L in (layers or [0.0]) if self.keep_shapes else ():
         self.record(_sphere_triangles(c, r * scale + L * self.canvas.dp))
     if self.freedraw:
-        rr = r * scale
-        _erase_under_free(self, lambda g: _ball_mask(g, c, rr + 0.5 * g.dp))
-        return _free_sphere(self, c, rr)
+        return _free_sphere(self, c, r * scale)
     self.paint(lambda g: shapes.sphere_mask(g, c, r * scale, mode, layers))
-
-
-def _ball_mask(g, c, r):
-    rr = g.clip_range(g.index_floor(c - r) - 1, g.index_ceil(c + r) + 1)
-    if rr is None:
-        return None
-    lo, hi = rr
-    x, y, z = g.axes(lo, hi)
-    return lo, hi, (x - c[0]) ** 2 + (y - c[1]) ** 2 + (z - c[2]) ** 2 < r * r
-
-
-def _rod_mask(g, p1, p2, r):
-    lo_p, hi_p = np.minimum(p1, p2) - r, np.maximum(p1, p2) + r
-    rr = g.clip_range(g.index_floor(lo_p) - 1, g.index_ceil(hi_p) + 1)
-    if rr is None:
-        return None
-    lo, hi = rr
-    x, y, z = g.axes(lo, hi)
-    ax = p2 - p1
-    L = np.linalg.norm(ax)
-    u = ax / L
-    dx, dy, dz = x - p1[0], y - p1[1], z - p1[2]
-    sa = dx * u[0] + dy * u[1] + dz * u[2]
-    rad2 = dx * dx + dy * dy + dz * dz - sa * sa
-    m = (rad2 < r * r) & (sa >= -1e-9 * g.dp) & (sa <= L + 1e-9 * g.dp)
-    if g.n[1] == 1 and abs(u[1]) > 0.999:
-        m = rad2 < r * r          # 2-D: the circle in the plane
-    return lo, hi, np.broadcast_to(m, tuple(hi - lo + 1))
 
 
 def _inbox_mask(g, a, b):
@@ -697,19 +691,21 @@ def _free_sphere(self, c, r):
             th = np.pi * k / m
             pts.append(_ring(Rd * np.sin(th), R * np.cos(th) / dp, c / dp, frame) * dp)
     if pts:
-        _add_free(self, np.vstack(pts))
+        _add_free(self, np.vstack(pts), erase_near=True)
 
 
 def _free_circles_2d(self, centre, r, nr):
     """Free draw mode in a 2-D case: the rings of radius r*i/nr (i = 1..nr) about ``centre``
-    in the x-z plane of the domain (a sphere, or a cylinder across that plane)."""
+    in the x-z plane of the domain (a sphere, or a cylinder across that plane), each from
+    the point straight above the centre (mdbc__05_FlowCylinder: a ring of n points has
+    one at +z, so its first point is (n mod 4)/4 of a step past +x)."""
     dp = self.canvas.dp
     c2 = centre.copy()
     c2[1] = self.canvas.pmin[1]
-    fr = (np.array([1.0, 0, 0]), np.array([0, 0, 1.0]), np.array([0, 1.0, 0]))
+    fr = (np.array([0, 0, 1.0]), np.array([1.0, 0, 0]), np.array([0, 1.0, 0]))
     pts = [_ring(r * i / nr / dp, 0.0, c2 / dp, fr) * dp for i in range(1, nr + 1)]
     if pts:
-        _add_free(self, np.vstack(pts))
+        _add_free(self, np.vstack(pts), erase_near=True)
 
 
 def _free_cylinder(self, p1, p2, r):
@@ -736,7 +732,7 @@ def _free_cylinder(self, p1, p2, r):
         for i in range(1, nr + 1):
             pts.append(_ring(r * i / nr / dp, L * j / nl / dp, p1 / dp, (u, v, w)) * dp)
     if pts:
-        _add_free(self, np.vstack(pts))
+        _add_free(self, np.vstack(pts), erase_near=True)
 
 
 def _mask_bits(self, node):
@@ -768,7 +764,6 @@ def h_drawcylinder(self, node):
     for L in (layers or [0.0]) if self.keep_shapes else ():
         self.record(_cylinder_triangles(p[0], p[1], r + L * self.canvas.dp, mask))
     if self.freedraw:
-        _erase_under_free(self, lambda g: _rod_mask(g, p[0], p[1], r + 0.5 * g.dp))
         return _free_cylinder(self, p[0], p[1], r)
     self.paint(lambda g: shapes.cylinder_mask(g, p[0], p[1], r, mode, mask, layers))
 

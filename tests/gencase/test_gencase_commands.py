@@ -78,7 +78,9 @@ def test_redrawnearbox_limits_redrawnear(tmp_path):
 
 def test_free_draw_shape_replaces_the_lattice_under_it(tmp_path):
     """A sphere drawn off the lattice inside a fluid box: its shells, and no lattice fluid
-    node inside it (particles would overlap)."""
+    node closer than 0.75 dp to one of its particles; the nodes farther from every
+    particle stay, the centre included (37 nodes within the sphere and its half-dp skin,
+    as GenCase v5.0.229 builds this case)."""
     body = ('<setmkfluid mk="0" /><drawbox><boxfill>solid</boxfill><point x="0" y="0" z="0" />'
             '<size x="0.8" y="0.8" z="0.8" /></drawbox><setmkbound mk="0" />'
             '<setfrdrawmode auto="true" /><drawsphere radius="0.2"><point x="0.4" y="0.4" '
@@ -87,7 +89,11 @@ def test_free_draw_shape_replaces_the_lattice_under_it(tmp_path):
     r = np.linalg.norm(pos - 0.4, axis=1)
     shells = r[mk == 10]
     assert np.allclose(np.unique(np.round(shells / 0.05, 6)), [1, 2, 3, 4])
-    assert r[mk == 1].min() >= 0.2 + 0.5 * 0.05 - 1e-12
+    fluid = pos[mk == 1]
+    near = np.linalg.norm(fluid[:, None, :] - pos[mk == 10][None, :, :], axis=2).min(1)
+    assert near.min() >= 0.75 * 0.05
+    assert r[mk == 1].min() == 0.0
+    assert np.count_nonzero(r[mk == 1] < 0.2 + 0.05) == 37    # GenCase v5.0.229: 37
 
 
 def test_pointref_anchors_the_lattice(tmp_path):

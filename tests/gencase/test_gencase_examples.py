@@ -41,8 +41,8 @@ def test_example(path, tmp_path, capsys):
 
 
 def test_free_drawn_cylinder_of_the_mdbc_example(tmp_path):
-    """mdbc__05_FlowCylinder draws its cylinder in free draw mode in a 2-D case: a ring
-    of particles of mk 10 around the centre, no fluid inside it."""
+    """mdbc__05_FlowCylinder draws its cylinder in free draw mode in a 2-D case: rings
+    of particles of mk 10 around the centre, no fluid among them."""
     import numpy as np
     from gencase.cli import generate
     case = generate(os.path.join(EXAMPLES, "mdbc__05_FlowCylinder",
@@ -53,4 +53,7 @@ def test_free_drawn_cylinder_of_the_mdbc_example(tmp_path):
     r = np.hypot(cyl[:, 0] - c[0], cyl[:, 2] - c[2])
     assert abs(r.max() - 0.0975) < 1e-6
     fl = case.pos[case.type == 3]
-    assert np.hypot(fl[:, 0] - c[0], fl[:, 2] - c[2]).min() > r.max()
+    rf = np.hypot(fl[:, 0] - c[0], fl[:, 2] - c[2])
+    # inside the rings only the node at the centre, 0.975 dp from the inner ring, stays
+    # (GenCase v5.0.229 keeps it too: tests/data/dualsphysics/expected)
+    assert np.count_nonzero(rf <= r.max()) == 1 and rf.min() < 1e-12

@@ -15,13 +15,14 @@ EXPECTED = os.path.join(DUALSPHYSICS, "expected")
 CASES = sorted(d for d in os.listdir(EXPECTED) if os.path.isdir(os.path.join(EXPECTED, d)))
 # GenCase's rule not reproduced yet: strict, a case that starts to match must leave the list
 KNOWN_DIFFERENT = {
-    # the cylinder drawn in free draw mode: 31 fluid nodes too many around it
-    "mdbc__05_FlowCylinder__CaseFlowFrCylinder_Re200_Def": "free-drawn cylinder",
-    "others__Variables__CaseFlowFrCylinder": "free-drawn cylinder",
     # tilted gravity (0.855, 0, -9.773): GenCase's hydrostatic density is not |g| times the
     # depth below the top of the column
     "inletoutlet__02_OpenChannel__CaseOpenChannel_Re100_Def": "density under tilted gravity",
 }
+# particles identical, idp order not: GenCase's order of the particles of a free-drawn
+# cylinder (by x, in groups not reproduced yet) differs for 460 of 1298
+IDP_DIFFERENT = {"mdbc__05_FlowCylinder__CaseFlowFrCylinder_Re200_Def",
+                 "others__Variables__CaseFlowFrCylinder"}
 LARGE = {"mdbc__04_Dambreak__CaseDamBreak3D_Def"}    # 1 million particles
 
 
@@ -56,6 +57,6 @@ def test_example_identical_to_gencase(case, checker):
                           "rhop0": built.rhop0, "cflnumber": built.cflnumber,
                           "massbound": built.mass_bound, "massfluid": built.mass_fluid}}
     lines = []
-    ok = checker.compare(os.path.join(EXPECTED, case), ours, strict_idp=True,
-                         out=lines.append)
+    ok = checker.compare(os.path.join(EXPECTED, case), ours,
+                         strict_idp=case not in IDP_DIFFERENT, out=lines.append)
     assert ok, "\n".join(lines)

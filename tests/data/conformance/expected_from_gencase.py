@@ -15,6 +15,7 @@ one, velocity (expected_samples.csv.gz).
 """
 import argparse
 import gzip
+import io
 import json
 import os
 import re
@@ -77,7 +78,8 @@ def _floatings(xml_path):
 
 
 def _write_csv(path, header, rows):
-    with gzip.open(path, "wt") as f:
+    # mtime 0: the same data give the same file
+    with io.TextIOWrapper(gzip.GzipFile(path, "wb", mtime=0)) as f:
         f.write(header + "\n")
         for r in rows:
             f.write(",".join(r) + "\n")
@@ -133,7 +135,10 @@ def build(out_dir, base, source_xml="case.xml", hash_mode=False, nsamples=300):
                         for i, p, m, t in zip(idp[sel], pos[sel], mk[sel], tp[sel]))
     if hash_mode:
         quantum = float(h["Dp"]) / 1000.0
-        origin = list(h["CasePosMin"])
+        # lattice nodes fall on whole quanta; the origin is moved by 1/pi of a quantum so
+        # that neither they nor round-valued off-lattice positions (free-drawn rings) lie
+        # on a rounding boundary, where a last-bit difference would change the hash
+        origin = [float(v) - quantum / np.pi for v in h["CasePosMin"]]
         step = max(1, len(idp) // nsamples)
         sel = np.zeros(len(idp), dtype=bool)
         sel[::step] = True
