@@ -394,6 +394,12 @@ def _slab_triangles(Ts, lo, hi, m, t, grid, delta):
     (strictly: a projection exactly delta off an edge is out).  Vectorised over triangles
     and nodes, in batches of about CANDIDATES_PER_BATCH nodes."""
     Ts = np.asarray(Ts, dtype=np.float64).reshape(-1, 3, 3)
+    # snapped triangles of a fine mesh repeat (the same three nodes in any order): each
+    # gives its nodes once
+    k = Ts.astype(np.int64) - Ts.reshape(-1, 3).min(0).astype(np.int64)
+    key = np.sort((k[..., 0] << 42) + (k[..., 1] << 21) + k[..., 2], axis=1)
+    _, first = np.unique(key, axis=0, return_index=True)
+    Ts = Ts[np.sort(first)]
     nrm = np.cross(Ts[:, 1] - Ts[:, 0], Ts[:, 2] - Ts[:, 0])
     nn = np.sqrt(_rowdot(nrm, nrm))
     for T in Ts[nn == 0]:
@@ -465,12 +471,14 @@ def _slab_batch(Ts, un, c, ab, tlo, thi, na, nb, lo, m, t, grid, delta):
     W = Tw[ptri]
     npt = nw[ptri]
     sd = _rowdot(Pw - W[:, 0], npt)
+    near = np.abs(sd) <= t * grid.dp           # the in-plane test only for the slab's nodes
+    P, Pw, W, npt, sd = P[near], Pw[near], W[near], npt[near], sd[near]
     ed = point_triangle_distance(Pw - sd[:, None] * npt, W)
     # in the plane the bound is strict: a node exactly delta off an edge (a tie of the
     # lattice geometry, e.g. 0.6 dp from a 3-4-5 edge) is out, whatever the rounding of ed
     # (17_prism: the nodes in a cap 0.6 dp off the slanted edge follow the slanted face's
     # own plane test, as in the rows between the caps)
-    sel = (np.abs(sd) <= t * grid.dp) & (ed < (delta - EDGE_TIE) * grid.dp)
+    sel = ed < (delta - EDGE_TIE) * grid.dp
     k = P[sel].astype(np.int64) - lo
     m[k[:, 0], k[:, 1], k[:, 2]] = True
 
