@@ -462,6 +462,10 @@ class Case:
             # above the fluid counts) minus the lowest fluid node
             zmin, ztop = self.fluid_zrange
             self.hswl = float(ztop - zmin) if self.depth.size else 0.0
+            if self._gz != 1.0 and self.depth.size:
+                # tilted gravity: the largest of the combined depths the densities use
+                # (CaseOpenChannel_Re100_Def: 1.18352, not the 0.96 of the fluid's height)
+                self.hswl = float(self.depth.max())
         else:
             self.hswl = float(self.hswl_given)
         self.gnorm = float(np.linalg.norm(self.gravity))

@@ -23,7 +23,7 @@ IDP_DIFFERENT = {"45_freedrawmode"}
 
 
 def test_all_probes_present():
-    assert len(PROBES) == 51
+    assert len(PROBES) == 52
 
 
 PARAMS = [pytest.param(p, marks=pytest.mark.xfail(

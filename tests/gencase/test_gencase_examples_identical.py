@@ -14,11 +14,7 @@ DUALSPHYSICS = os.path.join(HERE, "..", "data", "dualsphysics")
 EXPECTED = os.path.join(DUALSPHYSICS, "expected")
 CASES = sorted(d for d in os.listdir(EXPECTED) if os.path.isdir(os.path.join(EXPECTED, d)))
 # GenCase's rule not reproduced yet: strict, a case that starts to match must leave the list
-KNOWN_DIFFERENT = {
-    # tilted gravity (0.855, 0, -9.773): GenCase's hydrostatic density is not |g| times the
-    # depth below the top of the column
-    "inletoutlet__02_OpenChannel__CaseOpenChannel_Re100_Def": "density under tilted gravity",
-}
+KNOWN_DIFFERENT = {}
 # particles identical, idp order not: GenCase's order of the particles of a free-drawn
 # cylinder (by x, in groups not reproduced yet) differs for 460 of 1298
 IDP_DIFFERENT = {"mdbc__05_FlowCylinder__CaseFlowFrCylinder_Re200_Def",
