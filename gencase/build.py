@@ -311,7 +311,8 @@ class Case:
             if cc < len(column):
                 column[cc] = True
         col_idx = np.flatnonzero(column[flat])
-        depth_of_col, zn_of_col = self._column_depth(g, col_idx, flat)
+        covered = g.covered.ravel() if g.covered is not None else None
+        depth_of_col, zn_of_col = self._column_depth(g, col_idx, flat, covered)
         depth_nodes = depth_of_col                      # int32, nodes: for hswl (exact)
         depth_of_col = depth_of_col.astype(np.float32) * np.float32(g.dp)
         ghat0 = self.gravity / max(np.linalg.norm(self.gravity), 1e-300)
@@ -434,10 +435,11 @@ class Case:
                              "inside the <definition> domain")
 
 
-    def _column_depth(self, g, col_idx, flat):
+    def _column_depth(self, g, col_idx, flat, covered=None):
         """For the sorted flat indices of the column nodes (fluid and floating): the depth
         below the top of their contiguous vertical run; a run ending under another drawn
-        node (a lid) reaches that node (25_overdraw_void, 39_floating)."""
+        node (a lid) reaches that node (25_overdraw_void, 39_floating), also under a node
+        a free-drawn shape took (``covered``, flat bool; 66_free_sphere_in_fluid)."""
         nz_ = g.codes.shape[2]
         if col_idx.size == 0:
             return np.zeros(0), np.zeros(0)
@@ -451,6 +453,8 @@ class Case:
         has_above = (above % nz_) != 0
         lid = np.zeros(end_idx.size, dtype=bool)
         lid[has_above] = flat[above[has_above]] > 0
+        if covered is not None:
+            lid[has_above] |= covered[above[has_above]]
         top = (end_idx % nz_) + lid
         depth = (top[run] - col_idx % nz_).astype(np.int32)    # in nodes (exact)
         return depth, None

@@ -620,6 +620,9 @@ def _erase_near(self, P):
             near = np.sqrt(d[:, 0] ** 2 + d[:, 1] ** 2 + d[:, 2] ** 2) < FREE_CLEARANCE * g.dp
             k = k[near]
             g.codes[k[:, 0], k[:, 1], k[:, 2]] = 0
+            if g.covered is None:
+                g.covered = np.zeros(g.codes.shape, dtype=bool)
+            g.covered[k[:, 0], k[:, 1], k[:, 2]] = True
 
 
 def _add_free(self, P, erase_near=False):

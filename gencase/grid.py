@@ -23,6 +23,9 @@ class Grid:
         self.dp = float(dp)
         self.n = np.asarray(n, dtype=np.int64)
         self.codes = np.zeros(tuple(int(v) for v in self.n), dtype=np.uint16)
+        # nodes a free-drawn shape took (no lattice particle there, but drawn: a fluid run
+        # below one ends under a lid), allocated when a shape takes some
+        self.covered = None
 
     # index <-> position
     def snap(self, p):
@@ -107,6 +110,7 @@ class Canvas:
         """Frees the node arrays once the particles are gathered."""
         for g in self._grids.values():
             g.codes = np.zeros((0, 0, 0), dtype=np.uint16)
+            g.covered = None
 
     def nodes_total(self):
         return int(np.prod(self.n))

@@ -19,11 +19,11 @@ KNOWN_DIFFERENT = set()
 
 # probes whose particles match but whose idp order differs in places (GenCase's order of
 # particles drawn off the lattice is not reproduced exactly)
-IDP_DIFFERENT = {"45_freedrawmode"}
+IDP_DIFFERENT = {"45_freedrawmode", "66_free_sphere_in_fluid"}
 
 
 def test_all_probes_present():
-    assert len(PROBES) == 52
+    assert len(PROBES) == 53
 
 
 PARAMS = [pytest.param(p, marks=pytest.mark.xfail(
