@@ -13,6 +13,9 @@ from __future__ import annotations
 import numpy as np
 
 SNAP_EPS = 1e-6      # in units of dp: bounds of index ranges robust to binary rounding
+# the code of a node taken by a particle drawn off the lattice (free draw mode): no particle
+# of its own, but not void (it ends a hydrostatic column as a lid, fills do not enter it)
+FREE_COVERED = np.iinfo(np.uint16).max
 
 
 class Grid:
@@ -23,16 +26,13 @@ class Grid:
         self.dp = float(dp)
         self.n = np.asarray(n, dtype=np.int64)
         self.codes = np.zeros(tuple(int(v) for v in self.n), dtype=np.uint16)
-        # nodes a free-drawn shape took (no lattice particle there, but drawn: a fluid run
-        # below one ends under a lid), allocated when a shape takes some
-        self.covered = None
 
     # index <-> position
     def snap(self, p):
         """The index of the nearest node, not clipped: floor((p - origin)/dp + 1/2) in double
         precision with no tolerance, as GenCase rounds, so a position half way between two
         nodes goes the way its binary rounding takes it (0.475 from -0.3 by 0.05 is
-        15.4999...: down; 61_half_nodes)."""
+        15.4999...: down; 69_half_nodes)."""
         p = np.asarray(p, dtype=np.float64)
         return np.floor((p - self.origin) / self.dp + 0.5).astype(np.int64)
 
@@ -110,7 +110,6 @@ class Canvas:
         """Frees the node arrays once the particles are gathered."""
         for g in self._grids.values():
             g.codes = np.zeros((0, 0, 0), dtype=np.uint16)
-            g.covered = None
 
     def nodes_total(self):
         return int(np.prod(self.n))

@@ -2,8 +2,9 @@
 
 Each entry: XML key, type, default (DualSPHysics's), unit, allowed values, meaning and the
 command-line options that override it.  gencase validates a case's parameters against it
-(an unknown key is an error naming the closest known key), the solver logs the values it
-runs with, ``sphsolver --list-parameters`` prints it and ``docs/parameters.md`` is made from
+(a key it does not know is copied into the case with a warning naming the closest known
+key, as GenCase copies every key; the solver refuses such a case, exit 2, since what the
+key changes cannot be honoured), the solver logs the values it runs with, ``sphsolver --list-parameters`` prints it and ``docs/parameters.md`` is made from
 it.  Source: ``reference/dualsphysics/xml_format/_FmtXML__Parameters.xml`` (v5.4.353) and
 the keys used by the v5.0-v5.4 examples.
 """
@@ -55,8 +56,8 @@ _REGISTRY = (
     P("PosDouble", int, 0, "-", "Legacy (v4) name of SavePosDouble / double precision positions", (0, 1, 2), deprecated=True),
     P("Boundary", int, 1, "-", "Boundary method 1:DBC, 2:mDBC", (1, 2), ("--boundary", "-dbc", "-mdbc")),
     P("BoundaryMethod", int, 1, "-", "Legacy name of Boundary", (1, 2), deprecated=True),
-    P("SlipMode", int, 1, "-", "Slip mode for mDBC 1:DBC vel=0, 2:No-slip, 3:Free slip", (1, 2, 3)),
-    P("NoPenetration", int, 0, "-", "No-penetration for no-slip or free-slip mDBC 0:Off, 1:On", (0, 1)),
+    P("SlipMode", int, 1, "-", "Slip mode for mDBC 1:DBC vel=0, 2:No-slip, 3:Free slip (sphsolver runs 1; 2 and 3 exit 2)", (1, 2, 3)),
+    P("NoPenetration", int, 0, "-", "No-penetration for no-slip or free-slip mDBC 0:Off, 1:On (sphsolver: 0 only)", (0, 1)),
     P("StepAlgorithm", int, 1, "-", "Step algorithm 1:Verlet, 2:Symplectic", (1, 2), ("--step-algorithm", "-verlet", "-symplectic")),
     P("VerletSteps", int, 40, "steps", "Verlet only: number of steps between Euler steps"),
     P("Kernel", int, 2, "-", "Interaction kernel 1:Cubic spline, 2:Wendland", (1, 2), ("--kernel", "-cubic", "-wendland")),

@@ -40,20 +40,39 @@ def test_example(path, tmp_path, capsys):
     assert c["fluid"] > 0 or has_inout
 
 
-def test_free_drawn_cylinder_of_the_mdbc_example(tmp_path):
-    """mdbc__05_FlowCylinder draws its cylinder in free draw mode in a 2-D case: rings
-    of particles of mk 10 around the centre, no fluid among them."""
-    import numpy as np
-    from gencase.cli import generate
-    case = generate(os.path.join(EXAMPLES, "mdbc__05_FlowCylinder",
-                                 "CaseFlowFrCylinder_Re200_Def.xml"))
-    cyl = case.pos[case.mk == 10]
-    assert len(cyl) > 1000
-    c = cyl.mean(0)
-    r = np.hypot(cyl[:, 0] - c[0], cyl[:, 2] - c[2])
-    assert abs(r.max() - 0.0975) < 1e-6
-    fl = case.pos[case.type == 3]
-    rf = np.hypot(fl[:, 0] - c[0], fl[:, 2] - c[2])
-    # inside the rings only the node at the centre, 0.975 dp from the inner ring, stays
-    # (GenCase v5.0.229 keeps it too: tests/data/dualsphysics/expected)
-    assert np.count_nonzero(rf <= r.max()) == 1 and rf.min() < 1e-12
+# ------------------------------------------------------------ identical to GenCase
+# GenCase v5.0.229's particles for the 22 example cases it builds (counts per mk block, a
+# hash of every position, sampled positions and densities, the constants), at their own
+# dp; see tests/data/gencase_examples/SOURCE.md.  GenCase v5.0 stops on the other three
+# (ReverseFlow and Waves2D: the v5.4 <densitydepth>; CurrentHull: Hull.vtk is missing).
+# FlowFrCylinder_Re200 draws its cylinder in free draw mode (rings from +z, the fluid node at
+# its centre kept): its particles are GenCase's, their idp order is not.
+IDENTICAL = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data",
+                         "gencase_examples")
+IDENTICAL_CASES = sorted(d for d in os.listdir(IDENTICAL)
+                         if os.path.exists(os.path.join(IDENTICAL, d, "expected.json")))
+
+
+IDP_DIFFERENT = {"mdbc__05_FlowCylinder__CaseFlowFrCylinder_Re200_Def",
+                 "others__Variables__CaseFlowFrCylinder"}
+LARGE = {"mdbc__04_Dambreak__CaseDamBreak3D_Def"}     # 1 million particles
+
+
+def test_identical_examples_present():
+    assert len(IDENTICAL_CASES) == 22
+
+
+@pytest.mark.parametrize("key", [pytest.param(k, marks=pytest.mark.validation) if k in LARGE
+                                 else k for k in IDENTICAL_CASES])
+def test_example_identical_to_gencase(key, tmp_path, checker, capsys):
+    pdir = os.path.join(IDENTICAL, key)
+    with open(os.path.join(pdir, "expected.json")) as f:
+        exp = json.load(f)
+    assert main([os.path.join(EXAMPLES, exp["source_xml"]), str(tmp_path), "--name", "case",
+                 "--quiet"]) == 0, capsys.readouterr().err
+    lines = []
+    ours = checker.read_ours(str(tmp_path / "case.h5"))
+    assert checker.compare(pdir, ours, strict_idp=key not in IDP_DIFFERENT,
+                           out=lines.append), "\n".join(lines)
+    summary = json.loads((tmp_path / "case.json").read_text())
+    assert summary["gencase_summary"] == exp["gencase_summary"]
