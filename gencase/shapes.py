@@ -128,6 +128,8 @@ def box_mask(grid, p0, p1, mode, faces):
     m = np.zeros(shape, dtype=bool)
     for f in faces:
         axis, side = FACE_AXIS[f]
+        if any(a[d] == b[d] for d in range(3) if d != axis):
+            continue      # a face of no area once snapped draws nothing (74_flat_box_faces)
         m |= np.broadcast_to(ix[axis] == (a[axis] if side == 0 else b[axis]), shape)
     return lo, hi, m
 
