@@ -258,7 +258,9 @@ class Case:
         pmin, dpv = self.lattice_origin, dp
 
         def roundpos(axis):
-            return lambda v: float(pmin[axis] + math.floor((v - pmin[axis]) / dpv + 0.5 + 1e-6) * dpv)
+            # the node nearest to v, rounded as GenCase rounds (no tolerance: roundposy(0.7)
+            # with pointmin -0.08 and dp 0.008 is 0.696, 97.4999... nodes up; Spheric2Dam_02M)
+            return lambda v: float(pmin[axis] + math.floor((v - pmin[axis]) / dpv + 0.5) * dpv)
         self.vars.extra_funcs.update({"roundposx": roundpos(0), "roundposy": roundpos(1),
                                       "roundposz": roundpos(2)})
 
@@ -500,6 +502,10 @@ class Case:
             # above the fluid counts) minus the lowest fluid node
             zmin, ztop = self.fluid_zrange
             self.hswl = float(ztop - zmin) if self.depth.size else 0.0
+            if self._gz != 1.0 and self.depth.size:
+                # tilted gravity: the largest of the combined depths the densities use
+                # (CaseOpenChannel_Re100_Def: 1.18352, not the 0.96 of the fluid's height)
+                self.hswl = float(self.depth.max())
         else:
             self.hswl = float(self.hswl_given)
         self.gnorm = float(np.linalg.norm(self.gravity))

@@ -41,26 +41,29 @@ def test_example(path, tmp_path, capsys):
 
 
 # ------------------------------------------------------------ identical to GenCase
-# GenCase v5.0.229's particles for the examples gencase builds identically (counts per mk
-# block, a hash of every position, sampled positions and densities, the constants), at
-# their own dp; see tests/data/gencase_examples/SOURCE.md.  Of the other example cases:
-# GenCase v5.0 stops on the v5.4 inlet/outlet and normals syntax (densitydepth, norplane,
-# norgeometry: ReverseFlow, Waves2D, CaseMeshdata, the v5.4/ copies) or on the missing
-# Hull.vtk (CurrentHull); OpenChannel_Re100 differs in B (GenCase's rule for the speed of
-# sound with inlets), Poiseuille (periodic) and DamBreak3D (mDBC walls) in geometry; the 3-D
-# cases of 100 K to 1 M particles take too long for the suite.  FlowFrCylinder_Re200 draws
-# its cylinder in free draw mode (rings from +z, the fluid node at its centre kept).
+# GenCase v5.0.229's particles for the 22 example cases it builds (counts per mk block, a
+# hash of every position, sampled positions and densities, the constants), at their own
+# dp; see tests/data/gencase_examples/SOURCE.md.  GenCase v5.0 stops on the other three
+# (ReverseFlow and Waves2D: the v5.4 <densitydepth>; CurrentHull: Hull.vtk is missing).
+# FlowFrCylinder_Re200 draws its cylinder in free draw mode (rings from +z, the fluid node at
+# its centre kept): its particles are GenCase's, their idp order is not.
 IDENTICAL = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data",
                          "gencase_examples")
 IDENTICAL_CASES = sorted(d for d in os.listdir(IDENTICAL)
                          if os.path.exists(os.path.join(IDENTICAL, d, "expected.json")))
 
 
+IDP_DIFFERENT = {"mdbc__05_FlowCylinder__CaseFlowFrCylinder_Re200_Def",
+                 "others__Variables__CaseFlowFrCylinder"}
+LARGE = {"mdbc__04_Dambreak__CaseDamBreak3D_Def"}     # 1 million particles
+
+
 def test_identical_examples_present():
-    assert len(IDENTICAL_CASES) == 9
+    assert len(IDENTICAL_CASES) == 22
 
 
-@pytest.mark.parametrize("key", IDENTICAL_CASES)
+@pytest.mark.parametrize("key", [pytest.param(k, marks=pytest.mark.validation) if k in LARGE
+                                 else k for k in IDENTICAL_CASES])
 def test_example_identical_to_gencase(key, tmp_path, checker, capsys):
     pdir = os.path.join(IDENTICAL, key)
     with open(os.path.join(pdir, "expected.json")) as f:
@@ -69,6 +72,7 @@ def test_example_identical_to_gencase(key, tmp_path, checker, capsys):
                  "--quiet"]) == 0, capsys.readouterr().err
     lines = []
     ours = checker.read_ours(str(tmp_path / "case.h5"))
-    assert checker.compare(pdir, ours, out=lines.append), "\n".join(lines)
+    assert checker.compare(pdir, ours, strict_idp=key not in IDP_DIFFERENT,
+                           out=lines.append), "\n".join(lines)
     summary = json.loads((tmp_path / "case.json").read_text())
     assert summary["gencase_summary"] == exp["gencase_summary"]
