@@ -365,7 +365,6 @@ class Case:
         hswl) and in m (float32) along gravity: the depth below the top of each vertical
         run, or with tilted gravity the runs along x, y, z combined."""
         fc = self.fluidcount
-        codes = g.codes
         column = np.zeros(max(len(counts), 1), dtype=bool)
         column[1:min(fc, len(counts) - 1) + 1] = True
         for mkb in self.floating_mkbound:

@@ -19,7 +19,8 @@ from sphsolver.cli import pick_device
 from sphsolver.command_line import (DEVICE_ALIASES, Progress, add_device_argument, csv_number, emit,
                                     make_parser, run_program)
 from sphsolver.errors import InputError, RunFailure
-from sphsolver.io import list_parts, part_index, read_excluded, read_part, write_pvd
+from sphsolver.io import (list_parts, part_index, read_excluded, read_part, write_pvd,
+                          write_vtk_dataset)
 from sphsolver.selection import add_part_range_arguments
 
 from .boxes import read_boxes
@@ -200,12 +201,7 @@ def write_zone_particles(path, cur, zones):
         a = ns.numpy_to_vtk(np.ascontiguousarray(arr), deep=True)
         a.SetName(name)
         poly.GetPointData().AddArray(a)
-    w = vtk.vtkXMLPolyDataWriter()
-    w.SetFileName(path)
-    w.SetInputData(poly)
-    w.SetDataModeToBinary()
-    if not w.Write():
-        raise RunFailure(f"VTK could not write {path}")
+    write_vtk_dataset(path, poly, "vtp")
 
 
 def main_args(args):

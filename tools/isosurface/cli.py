@@ -21,7 +21,8 @@ from sphsolver.cli import pick_device
 from sphsolver.command_line import (DEVICE_ALIASES, Progress, add_device_argument, emit,
                                     make_parser, run_program)
 from sphsolver.errors import InputError, RunFailure, closest_name
-from sphsolver.io import find_case, list_parts, part_index, read_case, read_part, write_pvd
+from sphsolver.io import (find_case, list_parts, part_index, read_case, read_part, write_pvd,
+                          write_vtk_dataset)
 from sphsolver.selection import (SELECTION_ALIASES, add_part_range_arguments,
                                  add_selection_arguments, parse_box, parse_selection)
 
@@ -210,7 +211,7 @@ def main_args(args):
                                   kernel, device)
         area, volume = measures(poly)
         f = f"{prefix}_{part_index(path):04d}.vtp"
-        write_vtp(f, poly)
+        write_vtk_dataset(f, poly, "vtp")
         series.append((t, f))
         files.append(f)
         per_part.append({"part": part_index(path), "time": t, "particles": int(m.sum()),
@@ -299,16 +300,6 @@ def part_surface(args, path, arrays, attrs, m, levels, limits, var_names, var_co
         raise RunFailure(f"grid of {dims.tolist()} nodes is too large; raise --grid-dp "
                          "or restrict --limits")
     return surface(interp, args.field, lo, spacing, dims, levels, var_names, var_cols)
-
-
-def write_vtp(path, poly):
-    import vtk
-    w = vtk.vtkXMLPolyDataWriter()
-    w.SetFileName(path)
-    w.SetInputData(poly)
-    w.SetDataModeToBinary()
-    if not w.Write():
-        raise RunFailure(f"VTK could not write {path}")
 
 
 

@@ -10,6 +10,7 @@ import h5py
 import numpy as np
 
 from sphsolver.errors import RunFailure
+from sphsolver.io import write_vtk_dataset
 
 
 def variable_arrays(arrays: dict, attrs: dict, names) -> dict:
@@ -69,24 +70,10 @@ def make_dataset(pos: np.ndarray, data: dict, kind: str):
 
 
 def write_vtk_file(path: str, pos: np.ndarray, data: dict, kind: str):
-    import vtk
     if kind == "vtk":   # legacy readers (meshio) lack unsigned_short: mk as int32, same values
         data = {k: (v.astype(np.int32) if v.dtype == np.uint16 else v) for k, v in data.items()}
-    ds = make_dataset(pos, data, kind)
-    if kind == "vtu":
-        w = vtk.vtkXMLUnstructuredGridWriter()
-        w.SetDataModeToBinary()
-    elif kind == "vtp":
-        w = vtk.vtkXMLPolyDataWriter()
-        w.SetDataModeToBinary()
-    else:   # legacy: an unstructured grid of vertices (meshio and ParaView read it)
-        w = vtk.vtkUnstructuredGridWriter()
-        w.SetFileTypeToBinary()
-        w.SetFileVersion(42)       # legacy 4.2: the version most readers (meshio) know
-    w.SetFileName(path)
-    w.SetInputData(ds)
-    if not w.Write():
-        raise RunFailure(f"VTK could not write {path}")
+    # legacy files hold an unstructured grid of vertices (meshio and ParaView read it)
+    write_vtk_dataset(path, make_dataset(pos, data, kind), kind)
 
 
 def write_csv_file(path: str, pos: np.ndarray, data: dict):
