@@ -245,13 +245,19 @@ class Case:
         self.moving_mkbound = set()
         self.floating_mkbound = {}
         mot = casedef.find("motion")
-        if mot is not None:
-            for obj in mot.children:
+
+        def objects(node):      # <objreal> at any depth of nested <obj>
+            for obj in node.children:
                 if obj.tag == "objreal":
                     ref = self.val(obj, "ref")
                     if ref is None:
                         raise self.err(obj, "<objreal> has no ref", 'ref="mkbound number"')
                     self.moving_mkbound.add(int(ref))
+                if obj.tag in ("obj", "objreal"):
+                    objects(obj)
+
+        if mot is not None:
+            objects(mot)
         fl = casedef.find("floatings")
         if fl is not None:
             for f in fl.children:

@@ -11,7 +11,7 @@ from sphsolver.command_line import emit, make_parser, run_program
 from sphsolver.errors import InputError
 
 from .build import Case
-from .output import write_all
+from .output import copy_data_files, data_files, write_all
 from .xmlread import parse_file
 
 EXAMPLES = """  gencase cases/dambreak/CaseDambreak_Def.xml out/
@@ -64,12 +64,16 @@ def _main(args):
     with open(path, "rb") as f:
         sha = hashlib.sha256(f.read()).hexdigest()
     data = case.case_data(name, os.path.abspath(path), sha)
+    files_read = data_files(data.blocks)
+    copy_data_files(files_read, case.casedir, args.outdir, path, check_only=True)
     summary = case.summary()
     summary.update({"name": name, "source_xml": os.path.abspath(path), "source_sha256": sha,
                     "constants": data.constants, "dp": case.dp, "dim": case.dim,
                     "seconds": round(time.perf_counter() - t0, 3)})
     files = write_all(args.outdir, name, data, case.resolve_tree(case.root), summary, args.vtk,
                       case.interp.shape_files)
+    for k, dst in enumerate(copy_data_files(files_read, case.casedir, args.outdir, path)):
+        files[f"data:{k}"] = dst
     summary["files"] = files
     c = summary["counts"]
     prose = (f"gencase: {summary['np']} particles (fixed {c['fixed']}, moving {c['moving']}, "

@@ -12,6 +12,7 @@ import os
 
 import numpy as np
 
+from sphsolver.errors import InputError
 from sphsolver.io import write_case
 
 from .xmlread import to_string
@@ -108,3 +109,54 @@ def write_all(outdir, name, case_data, resolved_root, summary, vtk=False, shapes
                 os.remove(v)
         raise
     return final
+
+
+def data_files(blocks: dict) -> list:
+    """(name, XML line) of every data file the solver reads at run time: ``<file name>`` of
+    the ``mv*file`` movements, ``<acctimesfile value>`` of ``<accinputs>``, ``file`` of a
+    floating's ``<linearvel>``/``<angularvel>``."""
+    found = []
+
+    def walk(node, block):
+        if block == "motion" and node.tag == "file" and node.get("name"):
+            found.append((node.get("name"), node.line))
+        elif block == "accinputs" and node.tag == "acctimesfile" and node.get("value"):
+            found.append((node.get("value"), node.line))
+        elif block == "floatings" and node.tag in ("linearvel", "angularvel") \
+                and node.get("file"):
+            found.append((node.get("file"), node.line))
+        for c in node.children:
+            walk(c, block)
+
+    for name in ("motion", "accinputs", "floatings"):
+        if blocks.get(name) is not None:
+            walk(blocks[name], name)
+    return found
+
+
+def copy_data_files(files: list, casedir: str, outdir: str, xml_path: str,
+                    check_only: bool = False) -> list:
+    """Copy the relative ``files`` (from :func:`data_files`) from the case XML's folder into
+    ``outdir``, as GenCase copies them next to the case it writes (the solver reads them
+    there); absolute names stay where they are.  InputError for a missing file
+    (``check_only``: only that check, nothing copied)."""
+    import shutil
+    copied = []
+    for name, line in files:
+        if os.path.isabs(name):
+            if not os.path.isfile(name):
+                raise InputError(f"data file '{name}' not found", file=xml_path, line=line,
+                                 valid="name an existing file")
+            continue
+        src = os.path.join(casedir, name)
+        if not os.path.isfile(src):
+            raise InputError(f"data file '{name}' not found (looked for {src})", file=xml_path,
+                             line=line, valid="give a path relative to the folder of the case XML")
+        dst = os.path.join(outdir, name)
+        if check_only:
+            continue
+        if os.path.abspath(src) != os.path.abspath(dst):
+            os.makedirs(os.path.dirname(dst) or outdir, exist_ok=True)
+            shutil.copyfile(src, dst)
+        copied.append(dst)
+    return copied

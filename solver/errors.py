@@ -13,10 +13,11 @@ class InputError(Exception):
     """Bad input given by the user: a file, an option or a value (exit code 2)."""
 
     def __init__(self, what: str, file: str | None = None, line: int | None = None,
-                 valid: str | None = None):
+                 valid: str | None = None, column: int | None = None):
         self.what = what
         self.file = file
         self.line = line
+        self.column = column
         self.valid = valid
         super().__init__(self.message())
 
@@ -24,6 +25,8 @@ class InputError(Exception):
         where = ""
         if self.file:
             where = f"{self.file}:{self.line}: " if self.line else f"{self.file}: "
+            if self.line and self.column:
+                where = f"{self.file}:{self.line}:{self.column}: "
         text = f"{where}{self.what}"
         if self.valid:
             text += f"; {self.valid}"

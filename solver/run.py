@@ -235,7 +235,8 @@ class Simulation:
         self.inout = None
         # the MPI domain decomposition (sphsolver.decomposition.attach) when run on ranks
         self.decomp = None
-        self.motion_table = parse_motion(case.blocks.get("motion"), case.mk_blocks, self.tmax)
+        self.motion_table = parse_motion(case.blocks.get("motion"), case.mk_blocks, self.tmax,
+                                         case.folder)
         self._build_consts()
         parts = case.particles
         self.n0 = int(parts["pos"].shape[0])
@@ -342,7 +343,8 @@ class Simulation:
         self.divider = Divider(capacity, origin, inv, dims, ncells, dev, self.stable, log_cap,
                                scratch=self._dbase, reach=self.grid_reach)
         self.grid = self.divider.grid
-        self.motion = Motion(self.motion_table, dev) if self.motion_table.nobj else None
+        if getattr(self, "motion", None) is None:      # its state survives a grow()
+            self.motion = Motion(self.motion_table, dev) if self.motion_table.nobj else None
         self._interact = make_interaction(self.cfg, self.fast_math)
         self._sym_cor = make_symplectic_cor(self.cfg.shift > 0)
         self._verlet = make_verlet(self.cfg.shift > 0)
@@ -843,6 +845,12 @@ def run_case(outdir, case, device, overrides, stable=False, restart=None, quiet=
                                  valid="a part written by this sphsolver version")
             sim.floating.restore({k[len("floating_"):]: v for k, v in ratt.items()
                                   if k.startswith("floating_")})
+        if sim.motion is not None:
+            if "motion_own" not in ratt:
+                raise InputError("part has no motion state", file=os.fspath(restart),
+                                 valid="a part written by this sphsolver version")
+            sim.motion.restore({k[len("motion_"):]: v for k, v in ratt.items()
+                                if k.startswith("motion_")})
         part_idx = part_index(restart) + 1
         restart_from = os.fspath(restart)
         # for the inout hook: it restores its zone state from the part's attributes
@@ -922,6 +930,8 @@ def run_case(outdir, case, device, overrides, stable=False, restart=None, quiet=
         c2[I_HALT_REASON] = 0
         c2[I_NLOG] = 0
         rctl = {"ictl": c2, "tctl": tctl.copy(), **ft_attrs}
+        if sim.motion is not None:
+            rctl.update({f"motion_{k}": v for k, v in sim.motion.state().items()})
         path = os.path.join(folder, part_name(part_idx))
         written.append(path)
         snapshot_paths = list(written)

@@ -58,6 +58,9 @@ class CaseData:
     parameters: ``<execution><parameters>`` key -> value after defaults.
     mk_blocks: the blocks in idp order.
     blocks: parsed XML blocks by name (inout, motion, initials, floatings, gauges, ...).
+    folder: the folder the case file was read from: data files named in the blocks (motion
+    and acceleration time series) are looked for there, as DualSPHysics looks for them in
+    the folder of the case it runs ("" for a case not read from a file: the working folder).
     """
 
     name: str
@@ -66,6 +69,7 @@ class CaseData:
     parameters: dict = field(default_factory=dict)
     mk_blocks: list = field(default_factory=list)
     blocks: dict = field(default_factory=dict)
+    folder: str = ""
 
     @property
     def dim(self) -> int:
@@ -131,7 +135,8 @@ def read_case(path) -> CaseData:
             raise InputError(f"case file is incomplete ({exc})", file=os.fspath(path),
                              valid="run gencase again to rewrite it") from None
     return CaseData(name=name, particles=particles, constants=constants,
-                    parameters=parameters, mk_blocks=mk_blocks, blocks=blocks)
+                    parameters=parameters, mk_blocks=mk_blocks, blocks=blocks,
+                    folder=os.path.dirname(os.path.abspath(os.fspath(path))))
 
 
 def find_case(outdir, name: str | None = None) -> str:

@@ -1,36 +1,69 @@
 """Prescribed motion of moving boundaries (``<motion>``; DualSPHysics ``JMotion``,
 GenCase_CaseTemplate.xml; PHYSICS.md sections 5 and 6).
 
-Supported movements (each with ``id``, ``duration`` [s] (-1: forever) and optional ``next``):
-``wait``/``mvnull`` (no motion), ``mvrect`` (``vel`` [m/s]), ``mvrectace`` (``velini``
-[m/s], ``ace`` [m/s^2]; without velini the velocity at the end of the previous movement),
-``mvrot`` (``vel ang`` [deg/s or rad/s], axis ``axisp1``-``axisp2``), ``mvrotace`` (``ace
-ang``, ``velini ang``), ``mvrectsinu`` (``freq`` [1/s], ``ampl`` [m], ``phase``, per axis),
-``mvrotsinu`` (``freq v``, ``ampl v``, ``phase v``).  Angles in ``anglesunits`` (default
-degrees).  An ``<objreal ref=k>`` moves the boundary of mkbound k; ``<begin mov start
-finish>`` starts movement ``mov`` at ``start`` [s] and stops everything at ``finish``.
-Chains (``next``) are unrolled on the host into time segments [t0, t1) up to TimeMax.
+Movements (each with ``id``, ``duration`` [s] (-1: forever) and optional ``next``):
+``wait``/``mvnull`` (no motion); ``mvrect`` (``vel`` [m/s]); ``mvrectace`` (``velini``
+[m/s], ``ace`` [m/s^2]); ``mvrot`` (``vel ang``, axis ``axisp1``-``axisp2``); ``mvrotace``
+(``ace ang``, ``velini ang``); ``mvcir``, ``mvcirace``, ``mvcirsinu`` (as the rotations, plus
+``ref``: the object translates with the point ``ref`` as it circles the axis, without
+turning); ``mvrectsinu`` (``freq`` [1/s], ``ampl`` [m], ``phase``, per axis); ``mvrotsinu``
+(``freq v``, ``ampl v``, ``phase v``); ``mvrectfile``, ``mvrotfile``, ``mvrotadvfile``,
+``mvpathfile`` (time series from a file, ``physics/motion_files.py``).  Angles in
+``anglesunits`` (default degrees).  Without ``velini`` (``phase``) an accelerated (sinusoidal)
+movement starts from the velocity (phase) its predecessor in the chain ended with, 0 when the
+predecessor is of another family (``JMotionMovActive::NextMov``).
 
-Positions over a segment with local time tau = t - t0:
-    rect X = v tau; rectace X = v0 tau + a tau^2/2; rectsinu X_i = A_i sin(2 pi f_i tau + phi_i)
-    rot theta = w tau; rotace theta = w0 tau + alpha tau^2/2; rotsinu theta = A sin(2 pi f tau + phi)
-Each step (after the particle update, as DualSPHysics's RunMotion) a moving particle is moved
-by the displacement/rotation of the segments overlapping [t, t + dt] and given the motion
-velocity at t + dt (rotation: omega x (r - axis point)).  Not supported (exit 2): nested
-objects (``<obj>``), circular (``mvcir*``) and file-driven movements (``mv*file``).
+Objects: ``<objreal ref=k>`` moves the boundary of mkbound k; ``<obj>`` (no particles) and
+``<objreal>`` nest: a child moves with its parent (its axes, ``ref`` points and centres are
+carried by the parent's motion) and by its own movements.  ``<begin mov start finish>``
+starts movement ``mov`` at ``start`` [s] and stops the chain at ``finish``; several
+``<begin>`` run several chains at once.  Chains (``next``) are unrolled on the host into
+time segments [t0, t1) up to TimeMax.
+
+Positions over a segment with local time tau = t - t0 (theta about the unit axis u through
+axisp1, Rot(theta) that rotation):
+    rect X = v tau;  rectace X = v0 tau + a tau^2/2;  rectsinu X_i = A_i sin(2 pi f_i tau + phi_i)
+    rot theta = w tau;  rotace theta = w0 tau + alpha tau^2/2;
+    rotsinu theta = A sin(2 pi f tau + phi) (increments only: theta - theta(0) is applied)
+    cir*  X = Rot(theta(tau) - theta(0)) ref0 - ref0 (theta as the matching rotation)
+    rectfile X = P(tau + T0) - P(T0);  rotfile theta = A(tau + T0) - A(T0)  (P, A the file's
+          interpolated columns, T0 its first time; held after its last row)
+    rotadvfile  x -> c + E(tau) E(tau')^T (x - c) between times tau' and tau (E: Euler rotation
+          of the file's angles, centre c)
+    pathfile    movecenter true:  x(tau) = c + D(tau) + E(tau) E(0)^T (x0 - c)
+                movecenter false: x(tau) = c + E(tau) E(0)^T (x0 + D(tau) - c)
+                (D(tau) = P(tau + T0) - P(T0), the file's translation)
+Each step (after the particle update, as DualSPHysics's RunMotion) one thread composes, per
+object in parent-first order, the rigid increments of its segments over [t, t + dt] into its
+own transform O (in its parent's frame) and its world transform W = W_parent O; each moving
+particle then gets x <- W(t+dt) W(t)^-1 x and the motion's velocity at t + dt,
+v = v_parent(x) + R_parent (w_own x (q - c) + v_own) (q: x in the parent's frame).
+State: O and W per object (float64), saved with each part for exact restarts.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 import warp as wp
 
 from ..errors import InputError
+from . import motion_files as mf
 
-K_NONE, K_RECT, K_RECTACE, K_ROT, K_ROTACE, K_RECTSINU, K_ROTSINU = range(7)
+(K_NONE, K_RECT, K_RECTACE, K_ROT, K_ROTACE, K_RECTSINU, K_ROTSINU, K_CIR, K_CIRACE,
+ K_CIRSINU, K_RECTFILE, K_ROTFILE, K_ROTADVFILE, K_PATHFILE) = range(14)
+
+KINDS = {"wait": K_NONE, "mvnull": K_NONE, "mvrect": K_RECT, "mvrectace": K_RECTACE,
+         "mvrot": K_ROT, "mvrotace": K_ROTACE, "mvrectsinu": K_RECTSINU,
+         "mvrotsinu": K_ROTSINU, "mvcir": K_CIR, "mvcirace": K_CIRACE, "mvcirsinu": K_CIRSINU,
+         "mvrectfile": K_RECTFILE, "mvrotfile": K_ROTFILE, "mvrotadvfile": K_ROTADVFILE,
+         "mvpathfile": K_PATHFILE}
+_ANGULAR = (K_ROT, K_ROTACE, K_ROTSINU, K_CIR, K_CIRACE, K_CIRSINU)
+_FAMILY = {K_RECT: "lin", K_RECTACE: "lin", K_ROT: "ang", K_ROTACE: "ang", K_CIR: "ang",
+           K_CIRACE: "ang", K_RECTSINU: "sinlin", K_ROTSINU: "sinang", K_CIRSINU: "sinang"}
+OBJECT_TAGS = ("obj", "objreal")
 
 
 @wp.struct
@@ -39,212 +72,581 @@ class MotionSeg:
     kind: int
     t0: wp.float64
     t1: wp.float64
-    v: wp.vec3d      # rect: velocity; rectace: velini; rectsinu: amplitude
+    v: wp.vec3d      # rect: velocity; rectace: velini; rectsinu: amplitude; files: field mask
     a: wp.vec3d      # rectace: acceleration; rectsinu: frequency
     ph: wp.vec3d     # rectsinu: phase [rad]
-    p1: wp.vec3d     # rotation axis point 1
+    p1: wp.vec3d     # rotation axis point 1; rotadv/path: centre
     p2: wp.vec3d     # rotation axis point 2
-    w: wp.float64    # rot: angular velocity, rotace: w0, rotsinu: amplitude [rad(/s)]
-    al: wp.float64   # rotace: angular acceleration; rotsinu: frequency
-    phr: wp.float64  # rotsinu: phase
+    ref: wp.vec3d    # circular: the ref point at t0
+    w: wp.float64    # rot/cir: angular velocity, *ace: w0, *sinu: amplitude [rad(/s)]
+    al: wp.float64   # *ace: angular acceleration; *sinu: frequency
+    phr: wp.float64  # *sinu: phase
+    r0: int          # files: rows [r0, r1) of the tables
+    r1: int
+    axes: int        # rotadv/path: Euler axes code (motion_files.axes_code)
+    flags: int       # rotadv/path: 1 intrinsic, 2 movecenter
 
 
 @dataclass
 class MotionTable:
+    """Host description: segments, per object its parent (-1 root), the mk -> object map and
+    the file tables (times [s], values: positions [m] or angles [rad] as vec3)."""
+
     segments: list
     mk_to_obj: np.ndarray          # int32 per mk (-1: not moving)
     nobj: int
+    parent: list = field(default_factory=list)
+    times: np.ndarray = field(default_factory=lambda: np.zeros(1))
+    values: np.ndarray = field(default_factory=lambda: np.zeros((1, 3)))
+    angles: np.ndarray = field(default_factory=lambda: np.zeros((1, 3)))
 
 
 def _vec(node, tag, default=(0.0, 0.0, 0.0)):
     c = node.find(tag)
     if c is None:
         return np.array(default, np.float64)
-    return np.array([float(c.get(k, 0.0)) for k in "xyz"], np.float64)
+    try:
+        return np.array([float(c.get(k, 0.0)) for k in "xyz"], np.float64)
+    except ValueError:
+        raise InputError(f"<{tag}> needs numbers x, y, z", line=c.line,
+                         valid=f'<{tag} x="0" y="0" z="0"/>') from None
 
 
 def _scalar(node, tag, key, default=None):
     c = node.find(tag)
     if c is None or c.get(key) is None:
         return default
-    return float(c.get(key))
+    try:
+        return float(c.get(key))
+    except ValueError:
+        raise InputError(f"<{tag} {key}='{c.get(key)}'> is not a number", line=c.line,
+                         valid=f'<{tag} {key}="1"/>') from None
 
 
-_SUPPORTED = {"wait": K_NONE, "mvnull": K_NONE, "mvrect": K_RECT, "mvrectace": K_RECTACE,
-              "mvrot": K_ROT, "mvrotace": K_ROTACE, "mvrectsinu": K_RECTSINU,
-              "mvrotsinu": K_ROTSINU}
+def _flag(node, tag):
+    c = node.find(tag)
+    return c is not None and str(c.get("value", "false")).strip().lower() in ("true", "1")
 
 
-def parse_motion(node, mk_blocks, tmax: float) -> MotionTable:
-    """The motion segments of a ``<motion>`` XmlNode for moving mk blocks."""
+def _angle_unit(m) -> float:
+    """Radians per unit of the movement's ``anglesunits`` (default degrees)."""
+    deg = str(m.get("anglesunits", "degrees")).strip().lower().startswith("deg")
+    return math.pi / 180.0 if deg else 1.0
+
+
+def _rot_np(p, p1, p2, th):
+    u = (p2 - p1) / np.linalg.norm(p2 - p1)
+    r = p - p1
+    return p1 + r * math.cos(th) + np.cross(u, r) * math.sin(th) + u * (u @ r) * (1 - math.cos(th))
+
+
+class _Tables:
+    """The rows of every file movement, appended as the chains are unrolled."""
+
+    def __init__(self, folder):
+        self.folder = folder
+        self.times, self.values, self.angles = [], [], []
+        self.n = 0
+        self.cache = {}
+
+    def add(self, m, kind, ang):
+        """Rows [r0, r1) and the field mask of movement ``m`` (read once per movement)."""
+        key = id(m)
+        if key in self.cache:
+            return self.cache[key]
+        fnode = m.find("file")
+        if fnode is None or fnode.get("name") is None:
+            raise InputError(f"<{m.tag}> has no <file name=...>", line=m.line,
+                             valid='<file name="motion.csv" .../>')
+        path = mf.resolve(fnode.get("name"), self.folder, fnode.line)
+        if kind == K_ROTFILE:
+            cols, tcol, lin, angc = 2, 0, (-1, -1, -1), (1, -1, -1)
+        else:
+            try:
+                cols = int(float(fnode.get("fields")))
+            except (TypeError, ValueError):
+                raise InputError(f"<{m.tag}><file fields='{fnode.get('fields')}'> is not a "
+                                 "number of columns", line=fnode.line, valid='fields="4"') from None
+            tcol = mf.field_index(fnode, "fieldtime", cols, path)
+            if tcol < 0:
+                raise InputError(f"<{m.tag}><file> has no fieldtime", line=fnode.line,
+                                 valid='fieldtime="0"')
+            lin = tuple(mf.field_index(fnode, f"field{a}", cols, path) for a in "xyz") \
+                if kind in (K_RECTFILE, K_PATHFILE) else (-1, -1, -1)
+            angc = tuple(mf.field_index(fnode, f"fieldang{k}", cols, path) for k in (1, 2, 3)) \
+                if kind in (K_ROTADVFILE, K_PATHFILE) else (-1, -1, -1)
+        table = mf.read_table(path, cols)
+        t = table[:, tcol]
+        mf.check_times(t, path)
+        pick = lambda idx, scale: np.stack([table[:, c] * scale if c >= 0 else np.zeros(len(t))
+                                            for c in idx], axis=1)
+        self.times.append(t)
+        self.values.append(pick(lin, 1.0))
+        self.angles.append(pick(angc, ang))
+        r0, r1 = self.n, self.n + len(t)
+        self.n = r1
+        mask = np.array([1.0 if c >= 0 else 0.0 for c in lin])
+        self.cache[key] = (r0, r1, mask, path)
+        return self.cache[key]
+
+
+def _blank_seg(oid, kind, t0, t1):
+    s = MotionSeg()
+    s.obj, s.kind, s.t0, s.t1 = oid, kind, t0, t1
+    zero = wp.vec3d(0.0, 0.0, 0.0)
+    s.v = s.a = s.ph = s.p1 = s.p2 = s.ref = zero
+    s.w = s.al = s.phr = 0.0
+    s.r0 = s.r1 = s.axes = s.flags = 0
+    return s
+
+
+def _angular_total(kind, s, tau):
+    """Angle [rad] turned over a full segment of length tau (rotations and circles)."""
+    if kind in (K_ROT, K_CIR):
+        return s.w * tau
+    if kind in (K_ROTACE, K_CIRACE):
+        return s.w * tau + 0.5 * s.al * tau * tau
+    return s.w * (math.sin(2 * math.pi * s.al * tau + s.phr) - math.sin(s.phr))
+
+
+class _Chain:
+    """What a chain carries from one movement to the next (``JMotionMovActive``)."""
+
+    def __init__(self):
+        self.kind = K_NONE
+        self.vel = np.zeros(3)       # lin: velocity at the end [m/s]
+        self.w = 0.0                 # ang: angular velocity at the end [rad/s]
+        self.phase = np.zeros(3)     # sinlin: phase at the end [rad]
+        self.phr = 0.0               # sinang: phase at the end [rad]
+
+
+def _segment(m, kind, oid, t, t1, chain, refs, tables):
+    """One MotionSeg for movement node ``m`` over [t, t1); updates ``chain`` and ``refs``."""
+    ang = _angle_unit(m)
+    s = _blank_seg(oid, kind, t, t1)
+    tau = (t1 - t) if math.isfinite(t1) else 0.0
+    prev = _FAMILY.get(chain.kind)
+    new = _Chain()
+    new.kind = kind
+    if kind == K_RECT:
+        s.v = wp.vec3d(*_vec(m, "vel"))
+        new.vel = _vec(m, "vel")
+    elif kind == K_RECTACE:
+        v0 = _vec(m, "velini") if m.find("velini") is not None else \
+            (chain.vel if prev == "lin" else np.zeros(3))
+        a = _vec(m, "ace")
+        s.v, s.a = wp.vec3d(*v0), wp.vec3d(*a)
+        new.vel = v0 + a * tau
+    elif kind == K_RECTSINU:
+        f = _vec(m, "freq")
+        ph = _vec(m, "phase") * ang if m.find("phase") is not None else \
+            (chain.phase if prev == "sinlin" else np.zeros(3))
+        s.v, s.a, s.ph = wp.vec3d(*_vec(m, "ampl")), wp.vec3d(*f), wp.vec3d(*ph)
+        new.phase = ph + 2 * math.pi * f * tau
+    elif kind in _ANGULAR:
+        p1, p2 = _vec(m, "axisp1"), _vec(m, "axisp2", (0.0, 0.0, 1.0))
+        if np.allclose(p1, p2):
+            raise InputError("rotation axis points coincide", line=m.line,
+                             valid="axisp1 and axisp2 must differ")
+        s.p1, s.p2 = wp.vec3d(*p1), wp.vec3d(*p2)
+        if kind in (K_ROT, K_CIR):
+            s.w = _scalar(m, "vel", "ang", 0.0) * ang
+            new.w = s.w
+        elif kind in (K_ROTACE, K_CIRACE):
+            w0 = _scalar(m, "velini", "ang", None)
+            s.w = (chain.w if prev == "ang" else 0.0) if w0 is None else w0 * ang
+            s.al = _scalar(m, "ace", "ang", 0.0) * ang
+            new.w = s.w + s.al * tau
+        else:
+            s.w = _scalar(m, "ampl", "v", 0.0) * ang
+            s.al = _scalar(m, "freq", "v", 0.0)
+            p = _scalar(m, "phase", "v", None)
+            s.phr = (chain.phr if prev == "sinang" else 0.0) if p is None else p * ang
+            new.phr = s.phr + 2 * math.pi * s.al * tau
+        if kind in (K_CIR, K_CIRACE, K_CIRSINU):
+            if m.find("ref") is None:
+                raise InputError(f"<{m.tag}> has no <ref x y z>", line=m.line,
+                                 valid="the point that circles the axis")
+            # movements of one object naming the same ref point share it, as DualSPHysics
+            # shares equal axis points: it goes on circling from where the last one left it
+            key = tuple(_vec(m, "ref"))
+            r = refs.get(key, _vec(m, "ref"))
+            s.ref = wp.vec3d(*r)
+            if math.isfinite(t1):
+                refs[key] = _rot_np(r, p1, p2, _angular_total(kind, s, tau))
+    elif kind in (K_RECTFILE, K_ROTFILE, K_ROTADVFILE, K_PATHFILE):
+        r0, r1, mask, _path = tables.add(m, kind, ang)
+        s.r0, s.r1, s.v = r0, r1, wp.vec3d(*mask)
+        if kind == K_ROTFILE:
+            p1, p2 = _vec(m, "axisp1"), _vec(m, "axisp2", (0.0, 0.0, 1.0))
+            if np.allclose(p1, p2):
+                raise InputError("rotation axis points coincide", line=m.line,
+                                 valid="axisp1 and axisp2 must differ")
+            s.p1, s.p2 = wp.vec3d(*p1), wp.vec3d(*p2)
+        elif kind in (K_ROTADVFILE, K_PATHFILE):
+            s.p1 = wp.vec3d(*_vec(m, "center"))
+            ax = m.find("axes")
+            s.axes = mf.axes_code(ax.get("value") if ax is not None else "XYZ",
+                                  ax.line if ax is not None else m.line)
+            s.flags = (1 if _flag(m, "intrinsic") else 0) | \
+                (2 if kind == K_PATHFILE and _flag(m, "movecenter") else 0)
+    chain.__dict__.update(new.__dict__)
+    return s
+
+
+def _unroll(obj, oid, moves, begin, tmax, tables, refs):
+    """The segments of one chain started by ``begin`` (None: the first movement at 0)."""
     segs = []
-    mk_to_obj = np.full(65536, -1, np.int32)
-    nobj = 0
-    if node is None:
-        return MotionTable(segs, mk_to_obj, 0)
-    for obj in node.children:
-        if obj.tag in ("obj",):
-            raise InputError("nested motion objects (<obj>) are not supported", line=obj.line,
-                             valid="use <objreal ref=...> with a chain of movements")
-        if obj.tag != "objreal":
-            continue
-        ref = int(float(obj.get("ref")))
-        blocks = [b for b in mk_blocks if b.mkbound == ref]
-        if not blocks:
-            raise InputError(f"<objreal ref={ref}> names no boundary block", line=obj.line,
-                             valid="ref is the mkbound of a moving boundary")
-        oid = nobj
-        nobj += 1
-        for b in blocks:
-            mk_to_obj[b.mk] = oid
-        moves = {}
-        for c in obj.children:
-            if c.tag == "begin":
-                continue
-            if c.tag not in _SUPPORTED:
-                raise InputError(f"movement <{c.tag}> is not supported", line=c.line,
-                                 valid="supported: " + ", ".join(sorted(_SUPPORTED)))
-            moves[int(float(c.get("id")))] = c
-        begin = obj.find("begin")
-        if begin is not None:
+    if begin is not None:
+        try:
             cur = int(float(begin.get("mov")))
             t = float(begin.get("start", 0.0))
             finish = float(begin.get("finish", math.inf))
+        except (TypeError, ValueError):
+            raise InputError("<begin> needs mov (a movement id) and numbers start/finish",
+                             line=begin.line, valid='<begin mov="1" start="0"/>') from None
+        if finish < 0:
+            finish = math.inf
+    else:
+        cur = next(iter(moves)) if moves else None
+        t, finish = 0.0, math.inf
+    chain = _Chain()
+    while cur is not None and t < min(tmax, finish) and len(segs) < 200000:
+        if cur not in moves:
+            raise InputError(f"motion id {cur} not defined", line=obj.line,
+                             valid="ids: " + ", ".join(map(str, sorted(moves))))
+        m = moves[cur]
+        dur = float(m.get("duration", -1))
+        t1 = min(math.inf if dur < 0 else t + dur, finish)
+        segs.append(_segment(m, KINDS[m.tag], oid, t, t1, chain, refs, tables))
+        nxt = m.get("next")
+        cur = int(float(nxt)) if nxt is not None else None
+        if not math.isfinite(t1):
+            break
+        t = t1
+    return segs
+
+
+def parse_motion(node, mk_blocks, tmax: float, folder: str = "") -> MotionTable:
+    """The motion of a ``<motion>`` XmlNode for the moving mk blocks; data files are looked
+    for in ``folder`` (the case's folder)."""
+    mk_to_obj = np.full(65536, -1, np.int32)
+    table = MotionTable([], mk_to_obj, 0)
+    if node is None:
+        return table
+    tables = _Tables(folder)
+    seen_refs = {}
+
+    def walk(obj, parent):
+        oid = table.nobj
+        table.nobj += 1
+        table.parent.append(parent)
+        moves = {}
+        for c in obj.children:
+            if c.tag in ("begin",) + OBJECT_TAGS:
+                continue
+            if c.tag not in KINDS:
+                raise InputError(f"movement <{c.tag}> is not known", line=c.line,
+                                 valid="movements: " + ", ".join(sorted(KINDS)))
+            try:
+                moves[int(float(c.get("id")))] = c
+            except (TypeError, ValueError):
+                raise InputError(f"<{c.tag}> needs a numeric id", line=c.line,
+                                 valid='id="1"') from None
+        if obj.tag == "objreal":
+            try:
+                ref = int(float(obj.get("ref")))
+            except (TypeError, ValueError):
+                raise InputError(f"<objreal ref='{obj.get('ref')}'> is not a number",
+                                 line=obj.line, valid='ref="mkbound"') from None
+            if ref in seen_refs:
+                raise InputError(f"mkbound {ref} has two <objreal> (lines {seen_refs[ref]} "
+                                 f"and {obj.line})", line=obj.line, valid="one object per ref")
+            seen_refs[ref] = obj.line
+            blocks = [b for b in mk_blocks if b.mkbound == ref]
+            if not blocks:
+                raise InputError(f"<objreal ref={ref}> names no boundary block", line=obj.line,
+                                 valid="ref is the mkbound of a moving boundary")
+            for b in blocks:
+                if int(b.type) != 1:
+                    raise InputError(f"<objreal ref={ref}>: mkbound {ref} is not a moving "
+                                     "boundary", line=obj.line,
+                                     valid="rewrite the case with gencase")
+                mk_to_obj[b.mk] = oid
+        for m in moves.values():      # every file is read, reached within TimeMax or not
+            if KINDS[m.tag] in (K_RECTFILE, K_ROTFILE, K_ROTADVFILE, K_PATHFILE):
+                tables.add(m, KINDS[m.tag], _angle_unit(m))
+        refs = {}
+        begins = obj.findall("begin") or [None]
+        for b in begins:
+            table.segments += _unroll(obj, oid, moves, b, tmax, tables, refs)
+        for c in obj.children:
+            if c.tag in OBJECT_TAGS:
+                walk(c, oid)
+
+    for obj in node.children:
+        if obj.tag in OBJECT_TAGS:
+            walk(obj, -1)
         else:
-            cur = next(iter(moves)) if moves else None
-            t, finish = 0.0, math.inf
-        vprev = np.zeros(3)
-        wprev = 0.0
-        count = 0
-        while cur is not None and t < min(tmax, finish) and count < 200000:
-            if cur not in moves:
-                raise InputError(f"motion id {cur} not defined", line=obj.line,
-                                 valid="ids: " + ", ".join(map(str, sorted(moves))))
-            m = moves[cur]
-            dur = float(m.get("duration", -1))
-            t1 = math.inf if dur < 0 else t + dur
-            t1 = min(t1, finish)
-            kind = _SUPPORTED[m.tag]
-            deg = str(m.get("anglesunits", "degrees")).lower().startswith("deg")
-            ang = math.pi / 180.0 if deg else 1.0
-            s = MotionSeg()
-            s.obj, s.kind, s.t0, s.t1 = oid, kind, t, t1
-            zero = wp.vec3d(0.0, 0.0, 0.0)
-            s.v = s.a = s.ph = s.p1 = s.p2 = zero
-            s.w = s.al = s.phr = 0.0
-            tau = (t1 - t) if math.isfinite(t1) else 0.0
-            if kind == K_RECT:
-                v = _vec(m, "vel")
-                s.v = wp.vec3d(*v)
-                vprev = v
-            elif kind == K_RECTACE:
-                v0 = _vec(m, "velini", vprev) if m.find("velini") is not None else vprev
-                a = _vec(m, "ace")
-                s.v, s.a = wp.vec3d(*v0), wp.vec3d(*a)
-                vprev = v0 + a * tau
-            elif kind == K_RECTSINU:
-                s.v = wp.vec3d(*_vec(m, "ampl"))
-                s.a = wp.vec3d(*_vec(m, "freq"))
-                s.ph = wp.vec3d(*(_vec(m, "phase") * ang))
-            elif kind in (K_ROT, K_ROTACE, K_ROTSINU):
-                s.p1 = wp.vec3d(*_vec(m, "axisp1"))
-                s.p2 = wp.vec3d(*_vec(m, "axisp2", (0.0, 0.0, 1.0)))
-                if np.allclose(_vec(m, "axisp1"), _vec(m, "axisp2", (0.0, 0.0, 1.0))):
-                    raise InputError("rotation axis points coincide", line=m.line,
-                                     valid="axisp1 and axisp2 must differ")
-                if kind == K_ROT:
-                    s.w = _scalar(m, "vel", "ang", 0.0) * ang
-                    wprev = s.w
-                elif kind == K_ROTACE:
-                    w0 = _scalar(m, "velini", "ang", None)
-                    s.w = wprev if w0 is None else w0 * ang
-                    s.al = _scalar(m, "ace", "ang", 0.0) * ang
-                    wprev = s.w + s.al * tau
-                else:
-                    s.w = _scalar(m, "ampl", "v", 0.0) * ang
-                    s.al = _scalar(m, "freq", "v", 0.0)
-                    s.phr = _scalar(m, "phase", "v", 0.0) * ang
-            if kind == K_NONE:
-                vprev = np.zeros(3)
-                wprev = 0.0
-            segs.append(s)
-            count += 1
-            nxt = m.get("next")
-            cur = int(float(nxt)) if nxt is not None else None
-            if not math.isfinite(t1):
-                break
-            t = t1
-    return MotionTable(segs, mk_to_obj, nobj)
+            raise InputError(f"<{obj.tag}> in <motion> is not known", line=obj.line,
+                             valid="<objreal ref=...> or <obj>")
+    if tables.n:
+        table.times = np.concatenate(tables.times)
+        table.values = np.concatenate(tables.values)
+        table.angles = np.concatenate(tables.angles)
+    return table
+
+
+# ------------------------------------------------------------------ device side
+TWO_PI = 2.0 * math.pi
 
 
 @wp.func
-def _lin_pos(s: MotionSeg, tau: wp.float64) -> wp.vec3d:
+def _rot_axis(p1: wp.vec3d, p2: wp.vec3d, th: wp.float64) -> wp.mat33d:
+    """Rotation matrix by th [rad] about the direction p1 -> p2 (Rodrigues)."""
+    u = wp.normalize(p2 - p1)
+    c = wp.cos(th)
+    s = wp.sin(th)
+    k = wp.mat33d(wp.float64(0.0), -u[2], u[1], u[2], wp.float64(0.0), -u[0], -u[1], u[0],
+                  wp.float64(0.0))
+    return wp.identity(n=3, dtype=wp.float64) + k * s + (k * k) * (wp.float64(1.0) - c)
+
+
+@wp.func
+def _theta(s: MotionSeg, tau: wp.float64, times: wp.array(dtype=wp.float64),
+           angles: wp.array(dtype=wp.vec3d)) -> wp.float64:
+    """Angle [rad] of a rotation or circular segment at local time tau (up to a constant)."""
+    if s.kind == 3 or s.kind == 7:
+        return s.w * tau
+    if s.kind == 4 or s.kind == 8:
+        return s.w * tau + wp.float64(0.5) * s.al * tau * tau
+    if s.kind == 6 or s.kind == 9:
+        return s.w * wp.sin(wp.float64(TWO_PI) * s.al * tau + s.phr)
+    if s.kind == 11:
+        return mf.table_value(times, angles, s.r0, s.r1, tau + times[s.r0])[0]
+    return wp.float64(0.0)
+
+
+@wp.func
+def _theta_rate(s: MotionSeg, tau: wp.float64, times: wp.array(dtype=wp.float64),
+                angles: wp.array(dtype=wp.vec3d)) -> wp.float64:
+    if s.kind == 3 or s.kind == 7:
+        return s.w
+    if s.kind == 4 or s.kind == 8:
+        return s.w + s.al * tau
+    if s.kind == 6 or s.kind == 9:
+        tp = wp.float64(TWO_PI)
+        return s.w * tp * s.al * wp.cos(tp * s.al * tau + s.phr)
+    if s.kind == 11:
+        return mf.table_rate(times, angles, s.r0, s.r1, tau + times[s.r0])[0]
+    return wp.float64(0.0)
+
+
+@wp.func
+def _lin_pos(s: MotionSeg, tau: wp.float64, times: wp.array(dtype=wp.float64),
+             values: wp.array(dtype=wp.vec3d), angles: wp.array(dtype=wp.vec3d)) -> wp.vec3d:
+    """Translation of a translating segment at local time tau (up to a constant)."""
     if s.kind == 1:
         return s.v * tau
     if s.kind == 2:
         return s.v * tau + s.a * (wp.float64(0.5) * tau * tau)
     if s.kind == 5:
-        tp = wp.float64(2.0 * 3.141592653589793)
+        tp = wp.float64(TWO_PI)
         return wp.vec3d(s.v[0] * wp.sin(tp * s.a[0] * tau + s.ph[0]),
                         s.v[1] * wp.sin(tp * s.a[1] * tau + s.ph[1]),
                         s.v[2] * wp.sin(tp * s.a[2] * tau + s.ph[2]))
+    if s.kind == 7 or s.kind == 8 or s.kind == 9:
+        th = _theta(s, tau, times, angles) - _theta(s, wp.float64(0.0), times, angles)
+        return _rot_axis(s.p1, s.p2, th) * (s.ref - s.p1) + s.p1
+    if s.kind == 10:
+        return wp.cw_mul(mf.table_value(times, values, s.r0, s.r1, tau + times[s.r0]), s.v)
     return wp.vec3d(wp.float64(0.0), wp.float64(0.0), wp.float64(0.0))
 
 
 @wp.func
-def _lin_vel(s: MotionSeg, tau: wp.float64) -> wp.vec3d:
+def _lin_vel(s: MotionSeg, tau: wp.float64, times: wp.array(dtype=wp.float64),
+             values: wp.array(dtype=wp.vec3d), angles: wp.array(dtype=wp.vec3d)) -> wp.vec3d:
     if s.kind == 1:
         return s.v
     if s.kind == 2:
         return s.v + s.a * tau
     if s.kind == 5:
-        tp = wp.float64(2.0 * 3.141592653589793)
+        tp = wp.float64(TWO_PI)
         return wp.vec3d(s.v[0] * tp * s.a[0] * wp.cos(tp * s.a[0] * tau + s.ph[0]),
                         s.v[1] * tp * s.a[1] * wp.cos(tp * s.a[1] * tau + s.ph[1]),
                         s.v[2] * tp * s.a[2] * wp.cos(tp * s.a[2] * tau + s.ph[2]))
+    if s.kind == 7 or s.kind == 8 or s.kind == 9:
+        u = wp.normalize(s.p2 - s.p1)
+        r = _lin_pos(s, tau, times, values, angles)
+        return wp.cross(u * _theta_rate(s, tau, times, angles), r - s.p1)
+    if s.kind == 10:
+        return wp.cw_mul(mf.table_rate(times, values, s.r0, s.r1, tau + times[s.r0]), s.v)
     return wp.vec3d(wp.float64(0.0), wp.float64(0.0), wp.float64(0.0))
 
 
 @wp.func
-def _angle(s: MotionSeg, tau: wp.float64) -> wp.float64:
-    if s.kind == 3:
-        return s.w * tau
-    if s.kind == 4:
-        return s.w * tau + wp.float64(0.5) * s.al * tau * tau
-    if s.kind == 6:
-        return s.w * wp.sin(wp.float64(2.0 * 3.141592653589793) * s.al * tau + s.phr)
-    return wp.float64(0.0)
+def _is_rotation(kind: int) -> bool:
+    return kind == 3 or kind == 4 or kind == 6 or kind == 11
 
 
 @wp.func
-def _omega(s: MotionSeg, tau: wp.float64) -> wp.float64:
-    if s.kind == 3:
-        return s.w
-    if s.kind == 4:
-        return s.w + s.al * tau
-    if s.kind == 6:
-        tp = wp.float64(2.0 * 3.141592653589793)
-        return s.w * tp * s.al * wp.cos(tp * s.al * tau + s.phr)
-    return wp.float64(0.0)
+def _euler_at(s: MotionSeg, tau: wp.float64, times: wp.array(dtype=wp.float64),
+              angles: wp.array(dtype=wp.vec3d)) -> wp.mat33d:
+    return mf.euler_matrix(mf.table_value(times, angles, s.r0, s.r1, tau + times[s.r0]),
+                           s.axes, s.flags & 1)
 
 
 @wp.func
-def _rotate(p: wp.vec3d, p1: wp.vec3d, p2: wp.vec3d, th: wp.float64) -> wp.vec3d:
-    u = wp.normalize(p2 - p1)
-    r = p - p1
-    c = wp.cos(th)
-    sn = wp.sin(th)
-    rr = r * c + wp.cross(u, r) * sn + u * (wp.dot(u, r) * (wp.float64(1.0) - c))
-    return p1 + rr
+def _path_d(s: MotionSeg, tau: wp.float64, times: wp.array(dtype=wp.float64),
+            values: wp.array(dtype=wp.vec3d)) -> wp.vec3d:
+    t0 = times[s.r0]
+    return mf.table_value(times, values, s.r0, s.r1, tau + t0) - values[s.r0]
+
+
+@wp.struct
+class Rigid:
+    """x -> R x + T (R rotation, T translation [m])."""
+
+    R: wp.mat33d
+    T: wp.vec3d
+
+
+@wp.func
+def _identity() -> Rigid:
+    g = Rigid()
+    g.R = wp.identity(n=3, dtype=wp.float64)
+    g.T = wp.vec3d(wp.float64(0.0), wp.float64(0.0), wp.float64(0.0))
+    return g
+
+
+@wp.func
+def _then(a: Rigid, b: Rigid) -> Rigid:
+    """a, then b."""
+    g = Rigid()
+    g.R = b.R * a.R
+    g.T = b.R * a.T + b.T
+    return g
+
+
+@wp.func
+def _seg_increment(s: MotionSeg, ta: wp.float64, te: wp.float64,
+                   times: wp.array(dtype=wp.float64), values: wp.array(dtype=wp.vec3d),
+                   angles: wp.array(dtype=wp.vec3d)) -> Rigid:
+    """The rigid motion of segment s from local time ta to te (in its parent's frame)."""
+    g = _identity()
+    if _is_rotation(s.kind):
+        g.R = _rot_axis(s.p1, s.p2, _theta(s, te, times, angles) - _theta(s, ta, times, angles))
+        g.T = s.p1 - g.R * s.p1
+    elif s.kind == 12 or s.kind == 13:
+        ee = _euler_at(s, te, times, angles)
+        g.R = ee * wp.transpose(_euler_at(s, ta, times, angles))
+        c = s.p1
+        g.T = c - g.R * c
+        if s.kind == 13:
+            da = _path_d(s, ta, times, values)
+            de = _path_d(s, te, times, values)
+            if (s.flags & 2) != 0:      # the centre moves with the path
+                g.T = c + de - g.R * (c + da)
+            else:
+                e0 = _euler_at(s, wp.float64(0.0), times, angles)
+                g.T = g.T + ee * wp.transpose(e0) * (de - da)
+    elif s.kind != 0:
+        g.T = _lin_pos(s, te, times, values, angles) - _lin_pos(s, ta, times, values, angles)
+    return g
+
+
+@wp.struct
+class Twist:
+    """A rigid velocity field v(x) = w x x + v0 (w [rad/s], v0 [m/s])."""
+
+    w: wp.vec3d
+    v0: wp.vec3d
+
+
+@wp.func
+def _seg_velocity(s: MotionSeg, tau: wp.float64, times: wp.array(dtype=wp.float64),
+                  values: wp.array(dtype=wp.vec3d), angles: wp.array(dtype=wp.vec3d)) -> Twist:
+    """Velocity field of segment s at local time tau (in its parent's frame)."""
+    g = Twist()
+    g.w = wp.vec3d(wp.float64(0.0), wp.float64(0.0), wp.float64(0.0))
+    g.v0 = g.w
+    if _is_rotation(s.kind):
+        g.w = wp.normalize(s.p2 - s.p1) * _theta_rate(s, tau, times, angles)
+        g.v0 = -wp.cross(g.w, s.p1)
+    elif s.kind == 12 or s.kind == 13:
+        t = tau + times[s.r0]
+        ang = mf.table_value(times, angles, s.r0, s.r1, t)
+        rate = mf.table_rate(times, angles, s.r0, s.r1, t)
+        g.w = mf.euler_omega(ang, rate, s.axes, s.flags & 1)
+        c = s.p1
+        g.v0 = -wp.cross(g.w, c)
+        if s.kind == 13:
+            dv = mf.table_rate(times, values, s.r0, s.r1, t)
+            if (s.flags & 2) != 0:
+                g.v0 = dv - wp.cross(g.w, c + _path_d(s, tau, times, values))
+            else:
+                e0 = _euler_at(s, wp.float64(0.0), times, angles)
+                g.v0 = _euler_at(s, tau, times, angles) * wp.transpose(e0) * dv - wp.cross(g.w, c)
+    elif s.kind != 0:
+        g.v0 = _lin_vel(s, tau, times, values, angles)
+    return g
 
 
 @wp.kernel
-def apply_motion(segs: wp.array(dtype=MotionSeg), obj_first: wp.array(dtype=wp.int32),
-                 obj_count: wp.array(dtype=wp.int32), mk_to_obj: wp.array(dtype=wp.int32),
-                 tctl: wp.array(dtype=wp.float64), ictl: wp.array(dtype=wp.int32),
+def motion_objects(segs: wp.array(dtype=MotionSeg), obj_first: wp.array(dtype=wp.int32),
+                   obj_count: wp.array(dtype=wp.int32), parent: wp.array(dtype=wp.int32),
+                   nobj: int, tctl: wp.array(dtype=wp.float64), ictl: wp.array(dtype=wp.int32),
+                   times: wp.array(dtype=wp.float64), values: wp.array(dtype=wp.vec3d),
+                   angles: wp.array(dtype=wp.vec3d), own: wp.array(dtype=Rigid),
+                   world: wp.array(dtype=Rigid), step: wp.array(dtype=Rigid),
+                   twist: wp.array(dtype=Twist)):
+    """One thread: per object (parents first) O <- increment(t, t+dt) O, W = W_parent O, the
+    particles' step W(t+dt) W(t)^-1 and the world velocity field at t + dt."""
+    if ictl[1] != 0:
+        return
+    t = tctl[0]
+    tb = t + tctl[1]
+    for o in range(nobj):
+        inc = _identity()
+        tw = Twist()
+        tw.w = wp.vec3d(wp.float64(0.0), wp.float64(0.0), wp.float64(0.0))
+        tw.v0 = tw.w
+        for k in range(obj_first[o], obj_first[o] + obj_count[o]):
+            s = segs[k]
+            ta = wp.max(t, s.t0)
+            te = wp.min(tb, s.t1)
+            if te > ta:
+                inc = _then(inc, _seg_increment(s, ta - s.t0, te - s.t0, times, values, angles))
+            if tb >= s.t0 and tb < s.t1:
+                sv = _seg_velocity(s, tb - s.t0, times, values, angles)
+                tw.w = tw.w + sv.w
+                tw.v0 = tw.v0 + sv.v0
+        w_old = world[o]
+        o_new = _then(own[o], inc)
+        own[o] = o_new
+        w_new = o_new
+        p = parent[o]
+        if p >= 0:
+            wp_ = world[p]
+            w_new = _then(o_new, wp_)
+            pw = wp_.R * tw.w
+            ptw = twist[p]
+            tw.v0 = wp_.R * tw.v0 - wp.cross(pw, wp_.T) + ptw.v0
+            tw.w = pw + ptw.w
+        world[o] = w_new
+        st = Rigid()
+        st.R = w_new.R * wp.transpose(w_old.R)
+        st.T = w_new.T - st.R * w_old.T
+        step[o] = st
+        twist[o] = tw
+
+
+@wp.kernel
+def apply_motion(step: wp.array(dtype=Rigid), twist: wp.array(dtype=Twist),
+                 mk_to_obj: wp.array(dtype=wp.int32), ictl: wp.array(dtype=wp.int32),
                  pos: wp.array(dtype=wp.vec3d), vel: wp.array(dtype=wp.vec3),
                  ptype: wp.array(dtype=wp.uint8), mk: wp.array(dtype=wp.uint16)):
-    """Moves type-1 particles over [t, t+dt] (t = tctl[0], dt = tctl[1])."""
+    """Moves type-1 particles by their object's step and gives them its velocity."""
     i = wp.tid()
     if ictl[1] != 0 or i >= ictl[0]:
         return
@@ -254,51 +656,78 @@ def apply_motion(segs: wp.array(dtype=MotionSeg), obj_first: wp.array(dtype=wp.i
     if o < 0:
         vel[i] = wp.vec3(0.0, 0.0, 0.0)
         return
-    t = tctl[0]
-    tb = t + tctl[1]
-    p = pos[i]
-    vnew = wp.vec3d(wp.float64(0.0), wp.float64(0.0), wp.float64(0.0))
-    for k in range(obj_first[o], obj_first[o] + obj_count[o]):
-        s = segs[k]
-        ta = wp.max(t, s.t0)
-        te = wp.min(tb, s.t1)
-        if te > ta:
-            if s.kind == 3 or s.kind == 4 or s.kind == 6:
-                p = _rotate(p, s.p1, s.p2, _angle(s, te - s.t0) - _angle(s, ta - s.t0))
-            else:
-                p = p + _lin_pos(s, te - s.t0) - _lin_pos(s, ta - s.t0)
-        if tb >= s.t0 and tb < s.t1:
-            if s.kind == 3 or s.kind == 4 or s.kind == 6:
-                u = wp.normalize(s.p2 - s.p1)
-                vnew = wp.cross(u * _omega(s, tb - s.t0), p - s.p1)
-            else:
-                vnew = _lin_vel(s, tb - s.t0)
+    st = step[o]
+    p = st.R * pos[i] + st.T
     pos[i] = p
-    vel[i] = wp.vec3(vnew)
+    tw = twist[o]
+    vel[i] = wp.vec3(wp.cross(tw.w, p) + tw.v0)
+
+
+STATE_KEYS = ("own", "world")
 
 
 class Motion:
-    """Device tables of a case's motion; ``launch(sim)`` moves the moving particles."""
+    """Device tables and state of a case's motion; ``launch`` moves the moving particles."""
 
     def __init__(self, table: MotionTable, device):
         self.table = table
         self.device = device
+        dev = device
         segs = sorted(table.segments, key=lambda s: (s.obj, s.t0))
-        first = np.zeros(max(table.nobj, 1), np.int32)
-        count = np.zeros(max(table.nobj, 1), np.int32)
+        n = max(table.nobj, 1)
+        first = np.zeros(n, np.int32)
+        count = np.zeros(n, np.int32)
         for k, s in enumerate(segs):
             if count[s.obj] == 0:
                 first[s.obj] = k
             count[s.obj] += 1
         if not segs:
-            s = MotionSeg()
-            segs = [s]
-        self.segs = wp.array(segs, dtype=MotionSeg, device=device)
-        self.first = wp.array(first, dtype=wp.int32, device=device)
-        self.count = wp.array(count, dtype=wp.int32, device=device)
-        self.mk_to_obj = wp.array(table.mk_to_obj, dtype=wp.int32, device=device)
+            segs = [_blank_seg(0, K_NONE, 0.0, 0.0)]
+        parent = np.full(n, -1, np.int32)
+        parent[:len(table.parent)] = table.parent
+        self.segs = wp.array(segs, dtype=MotionSeg, device=dev)
+        self.first = wp.array(first, dtype=wp.int32, device=dev)
+        self.count = wp.array(count, dtype=wp.int32, device=dev)
+        self.parent = wp.array(parent, dtype=wp.int32, device=dev)
+        self.mk_to_obj = wp.array(table.mk_to_obj, dtype=wp.int32, device=dev)
+        self.times = wp.array(np.asarray(table.times, np.float64), dtype=wp.float64, device=dev)
+        self.values = wp.array(np.asarray(table.values, np.float64).reshape(-1, 3),
+                               dtype=wp.vec3d, device=dev)
+        self.angles = wp.array(np.asarray(table.angles, np.float64).reshape(-1, 3),
+                               dtype=wp.vec3d, device=dev)
+        ident = Rigid()
+        ident.R = wp.mat33d(np.eye(3))
+        ident.T = wp.vec3d(0.0, 0.0, 0.0)
+        self.own = wp.array([ident] * n, dtype=Rigid, device=dev)
+        self.world = wp.array([ident] * n, dtype=Rigid, device=dev)
+        self.step = wp.array([ident] * n, dtype=Rigid, device=dev)
+        self.twist = wp.zeros(n, dtype=Twist, device=dev)
 
     def launch(self, capacity, tctl, ictl, pos, vel, ptype, mk):
+        wp.launch(motion_objects, dim=1,
+                  inputs=[self.segs, self.first, self.count, self.parent, self.table.nobj,
+                          tctl, ictl, self.times, self.values, self.angles, self.own,
+                          self.world, self.step, self.twist], device=self.device)
         wp.launch(apply_motion, dim=capacity,
-                  inputs=[self.segs, self.first, self.count, self.mk_to_obj, tctl, ictl, pos,
-                          vel, ptype, mk], device=self.device)
+                  inputs=[self.step, self.twist, self.mk_to_obj, ictl, pos, vel, ptype, mk],
+                  device=self.device)
+
+    def state(self) -> dict:
+        """The objects' transforms as float64 arrays (nobj, 12): R row-major, then T."""
+        out = {}
+        for key in STATE_KEYS:
+            a = getattr(self, key).numpy()
+            out[key] = np.concatenate([np.asarray(a["R"]).reshape(-1, 9),
+                                       np.asarray(a["T"]).reshape(-1, 3)], axis=1)
+        return out
+
+    def restore(self, state: dict):
+        for key in STATE_KEYS:
+            arr = np.asarray(state[key], np.float64).reshape(-1, 12)
+            items = []
+            for row in arr:
+                g = Rigid()
+                g.R = wp.mat33d(row[:9].reshape(3, 3))
+                g.T = wp.vec3d(*row[9:])
+                items.append(g)
+            getattr(self, key).assign(wp.array(items, dtype=Rigid, device=self.device))

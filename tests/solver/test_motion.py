@@ -98,9 +98,9 @@ def test_motion_chain_is_exact(tmp_path):
     assert np.abs(a["pos"][sel] - p0).max() > 0.02
 
 
-def test_unsupported_motion_exit_2(tmp_path, capsys):
+def test_unknown_movement_exit_2(tmp_path, capsys):
     case = cb.dambreak_val2d(dp=0.05)
     case.blocks["motion"] = X("motion", [X("objreal", [X("begin", mov=1, start=0),
-                                                       X("mvcir", id=1, duration=1)], ref=0)])
+                                                       X("mvspin", id=1, duration=1)], ref=0)])
     assert cb.run_cli(case, tmp_path, "--tmax", "0.01") == 2
-    assert "mvcir" in capsys.readouterr().err
+    assert "mvspin" in capsys.readouterr().err
