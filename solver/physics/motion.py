@@ -1,7 +1,10 @@
 """Prescribed motion of moving boundaries (``<motion>``; DualSPHysics ``JMotion``,
 GenCase_CaseTemplate.xml; PHYSICS.md sections 5 and 6).
 
-Movements (each with ``id``, ``duration`` [s] (-1: forever) and optional ``next``):
+Movements (each with ``id``, ``duration`` [s] and optional ``next``; no duration: forever; a
+negative duration -d: the movement of duration d is made at once, in the step that reaches
+its start, and the chain goes on from there (``JMotionMovActive``'s Flash; its velocity is not
+given to the particles)):
 ``wait``/``mvnull`` (no motion); ``mvrect`` (``vel`` [m/s]); ``mvrectace`` (``velini``
 [m/s], ``ace`` [m/s^2]); ``mvrot`` (``vel ang``, axis ``axisp1``-``axisp2``); ``mvrotace``
 (``ace ang``, ``velini ang``); ``mvcir``, ``mvcirace``, ``mvcirsinu`` (as the rotations, plus
@@ -85,6 +88,7 @@ class MotionSeg:
     r1: int
     axes: int        # rotadv/path: Euler axes code (motion_files.axes_code)
     flags: int       # rotadv/path: 1 intrinsic, 2 movecenter
+    flash: wp.float64  # > 0: applied at once at t0 over this local time (negative duration)
 
 
 @dataclass
@@ -197,6 +201,7 @@ def _blank_seg(oid, kind, t0, t1):
     s.v = s.a = s.ph = s.p1 = s.p2 = s.ref = zero
     s.w = s.al = s.phr = 0.0
     s.r0 = s.r1 = s.axes = s.flags = 0
+    s.flash = 0.0
     return s
 
 
@@ -220,11 +225,11 @@ class _Chain:
         self.phr = 0.0               # sinang: phase at the end [rad]
 
 
-def _segment(m, kind, oid, t, t1, chain, refs, tables):
-    """One MotionSeg for movement node ``m`` over [t, t1); updates ``chain`` and ``refs``."""
+def _segment(m, kind, oid, t, t1, tau, chain, refs, tables):
+    """One MotionSeg for movement node ``m`` over [t, t1) whose end state (``chain``,
+    ``refs``) is the one after local time ``tau`` (0: never ends)."""
     ang = _angle_unit(m)
     s = _blank_seg(oid, kind, t, t1)
-    tau = (t1 - t) if math.isfinite(t1) else 0.0
     prev = _FAMILY.get(chain.kind)
     new = _Chain()
     new.kind = kind
@@ -316,14 +321,29 @@ def _unroll(obj, oid, moves, begin, tmax, tables, refs):
             raise InputError(f"motion id {cur} not defined", line=obj.line,
                              valid="ids: " + ", ".join(map(str, sorted(moves))))
         m = moves[cur]
-        dur = float(m.get("duration", -1))
-        t1 = min(math.inf if dur < 0 else t + dur, finish)
-        segs.append(_segment(m, KINDS[m.tag], oid, t, t1, chain, refs, tables))
+        try:
+            dur = float(m.get("duration")) if m.get("duration") is not None else math.inf
+        except ValueError:
+            raise InputError(f"<{m.tag} duration='{m.get('duration')}'> is not a number",
+                             line=m.line, valid='duration="1.5" (s; negative: at once)') from None
+        if dur < 0:         # JMotionMovActive's Flash: the movement of |duration| at once
+            seg = _segment(m, KINDS[m.tag], oid, t, t, -dur, chain, refs, tables)
+            seg.flash = -dur
+            t1 = t
+        else:
+            t1 = min(t + dur, finish)
+            seg = _segment(m, KINDS[m.tag], oid, t, t1, t1 - t if math.isfinite(t1) else 0.0,
+                           chain, refs, tables)
+        segs.append(seg)
         nxt = m.get("next")
         cur = int(float(nxt)) if nxt is not None else None
         if not math.isfinite(t1):
             break
         t = t1
+    if len(segs) >= 200000 and cur is not None and t < min(tmax, finish):
+        raise InputError(f"the movements of this object chain more than 200000 times before "
+                         f"TimeMax (reached t = {t:.6g} s)", line=obj.line,
+                         valid="movements of positive duration, or a chain that ends")
     return segs
 
 
@@ -615,7 +635,11 @@ def motion_objects(segs: wp.array(dtype=MotionSeg), obj_first: wp.array(dtype=wp
             s = segs[k]
             ta = wp.max(t, s.t0)
             te = wp.min(tb, s.t1)
-            if te > ta:
+            if s.flash > wp.float64(0.0):
+                if t <= s.t0 and s.t0 < tb:
+                    inc = _then(inc, _seg_increment(s, wp.float64(0.0), s.flash, times, values,
+                                                    angles))
+            elif te > ta:
                 inc = _then(inc, _seg_increment(s, ta - s.t0, te - s.t0, times, values, angles))
             if tb >= s.t0 and tb < s.t1:
                 sv = _seg_velocity(s, tb - s.t0, times, values, angles)

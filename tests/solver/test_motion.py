@@ -28,7 +28,7 @@ def motion_block():
                          X("phase", x=90, y=0, z=0)], id=5, duration=0.01, next=6,
           anglesunits="degrees"),
         X("mvrotsinu", [X("freq", v=10), X("ampl", v=30), X("phase", v=0)] + axis, id=6,
-          duration=-1, anglesunits="degrees"),
+          duration=10, anglesunits="degrees"),
     ], ref=1)])
 
 

@@ -1,6 +1,7 @@
 """Every movement of DualSPHysics's <motion> (GenCase_CaseTemplate.xml) moves its block exactly:
 circular (mvcir, mvcirace, mvcirsinu, chained with the velocity carried over), file-driven
-(mvrectfile with a time offset and past its last row, mvrotfile in radians, mvrotadvfile,
+(mvrectfile with a time offset and past its last row, then a movement of negative duration,
+made at once as DualSPHysics does, mvrotfile in radians, mvrotadvfile,
 mvpathfile with and without movecenter) and nested objects (<obj> carrying an <objreal>
 that moves on its own).  Positions at every part equal the closed forms below (written from
 the template's definitions, independently of the solver) to 1e-9 m relative."""
@@ -75,37 +76,38 @@ def motion_block():
         X("mvcirace", [X("ace", ang=-900)] + [P("ref", REF)] + axis(A1, A2), id=3,
           duration=0.08, next=4, **deg),
         X("mvcirsinu", [X("freq", v=4), X("ampl", v=25), X("phase", v=30), P("ref", REF)]
-          + axis(A1, A2), id=4, duration=-1, **deg)], ref=1)
+          + axis(A1, A2), id=4, duration=10, **deg)], ref=1)
     rectfile = X("objreal", [
         X("begin", mov=7, start=0.03),
         X("mvrectfile", [X("file", name="rect.csv", fields=4, fieldtime=0, fieldx=1, fieldz=3)],
           id=7, duration=0.25, next=8),
-        X("mvrect", [X("vel", x=0, y=0, z=0.5)], id=8, duration=-1)], ref=2)
+        X("mvrect", [X("vel", x=0, y=0, z=0.5)], id=8, duration=-0.1, next=9),
+        X("mvrect", [X("vel", x=0, y=0, z=0.5)], id=9, duration=10)], ref=2)
     rotfile = X("objreal", [
         X("begin", mov=1, start=0.0),
-        X("mvrotfile", [X("file", name="rot.dat")] + axis(A1, A2), id=1, duration=-1,
+        X("mvrotfile", [X("file", name="rot.dat")] + axis(A1, A2), id=1, duration=10,
           anglesunits="radians")], ref=3)
     advfile = X("objreal", [
         X("begin", mov=1, start=0.01),
         X("mvrotadvfile", [X("file", name="euler.txt", fields=4, fieldtime=0, fieldang1=1,
                              fieldang2=2, fieldang3=3), P("center", (0.3, 0.1, 0.2)),
                            X("intrinsic", value="true"), X("axes", value="ZYZ")],
-          id=1, duration=-1, **deg)], ref=4)
+          id=1, duration=10, **deg)], ref=4)
     paths = [X("objreal", [
         X("begin", mov=1, start=0.0),
         X("mvpathfile", [X("file", name="path.txt", fields=7, fieldtime=0, fieldx=1, fieldy=2,
                            fieldz=3, fieldang1=4, fieldang2=5, fieldang3=6),
                          P("center", (0.3, 0.0, 0.25)), X("movecenter", value=mc),
                          X("intrinsic", value="false"), X("axes", value="XYZ")],
-          id=1, duration=-1, **deg)], ref=ref) for ref, mc in ((5, "true"), (6, "false"))]
+          id=1, duration=10, **deg)], ref=ref) for ref, mc in ((5, "true"), (6, "false"))]
     nested = X("obj", [
         X("begin", mov=1, start=0.0),
         X("mvrot", [X("vel", ang=90)] + axis((0.0, 0.0, 0.0), (0.0, 0.0, 1.0)), id=1,
-          duration=-1, **deg),
+          duration=10, **deg),
         X("objreal", [
             X("begin", mov=1, start=0.05),
             X("mvrect", [X("vel", x=0.3, y=0, z=0)], id=1, duration=0.1, next=2),
-            X("mvrot", [X("vel", ang=-300)] + axis(A1, A2), id=2, duration=-1, **deg)],
+            X("mvrot", [X("vel", ang=-300)] + axis(A1, A2), id=2, duration=10, **deg)],
           ref=7)])
     return X("motion", [cir, rectfile, rotfile, advfile] + paths + [nested])
 
@@ -136,7 +138,8 @@ def expected(T):
         tf = min(T, 0.28) - 0.03 + TF[0]
         d = np.array([np.interp(tf, TF, XF[:, 1]) - XF[0, 1], 0.0,
                       np.interp(tf, TF, XF[:, 3]) - XF[0, 3]])
-        return p + d + (np.array([0, 0, 0.5 * (T - 0.28)]) if T > 0.28 else 0)
+        # a negative duration: the 0.1 s of movement 8 at once at 0.28 s, then movement 9
+        return p + d + (np.array([0, 0, 0.05 + 0.5 * (T - 0.28)]) if T > 0.28 else 0)
 
     def rotfile(p):
         return about(p, A1, rot(u, np.interp(T, TR, AR) - AR[0]))
@@ -224,7 +227,7 @@ def test_bad_motion_file_exit_2(tmp_path, capsys, content, where):
     case = build_case()
     case.blocks["motion"] = X("motion", [X("objreal", [
         X("begin", mov=1, start=0),
-        X("mvrotfile", [X("file", name="rot.dat")] + axis(A1, A2), id=1, duration=-1)],
+        X("mvrotfile", [X("file", name="rot.dat")] + axis(A1, A2), id=1, duration=10)],
         ref=3)])
     assert cb.run_cli(case, tmp_path, "--tmax", "0.01") == 2
     err = capsys.readouterr().err
