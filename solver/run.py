@@ -99,7 +99,8 @@ from .state import (FAIL_NAMES, HALT_OUTPUT, HALT_TMAX, I_DTMIN_ADJ, I_EXCL_MOV,
                     Derivatives, FMAX_SIZE, FMAX_SLOTS, Integrator, alloc_particles)
 
 # blocks of a case file and what the solver does with them
-HANDLED_BLOCKS = {"motion", "inout", "periodic", "shifting", "simulationdomain", "floatings"}
+HANDLED_BLOCKS = {"motion", "inout", "periodic", "shifting", "simulationdomain", "floatings",
+                  "accinputs"}
 INFO_BLOCKS = {"initials": "applied by gencase to the initial particles",
                "gauges": "not computed during the run (use measuretool on the parts)",
                "normals": "used only by mDBC"}
@@ -109,7 +110,7 @@ UNSUPPORTED_BLOCKS = {"floating": "floating bodies (a <floating> outside <floati
                       "multiphase": "multiphase flow", "nnewtonian": "multiphase flow",
                       "wavepaddles": "wave paddles", "mlayerpistons": "multi-layer pistons",
                       "relaxationzones": "relaxation zones", "damping": "damping zones",
-                      "accinputs": "external accelerations", "initialize": "run-time initialize",
+                      "initialize": "run-time initialize",
                       "flexstrucs": "flexible structures", "vres": "variable resolution",
                       "inoutmesh": "inlet mesh data", "dsphchrono": "Chrono coupling"}
 
@@ -237,6 +238,13 @@ class Simulation:
         self.decomp = None
         self.motion_table = parse_motion(case.blocks.get("motion"), case.mk_blocks, self.tmax,
                                          case.folder)
+        self.acc_input = None       # <accinputs> (physics/acceleration_input.py)
+        if "accinputs" in case.blocks:
+            from .physics import acceleration_input as accmod
+            tables = accmod.parse_accinputs(case.blocks["accinputs"], case.mk_blocks,
+                                            case.folder)
+            if tables is not None:
+                self.acc_input = accmod.AccelerationInput(tables, device)
         self._build_consts()
         parts = case.particles
         self.n0 = int(parts["pos"].shape[0])
@@ -486,6 +494,8 @@ class Simulation:
                           self.d.press,
                           self.p.type, self.integ.tau, self.d.ace, self.d.arho, self.d.shift,
                           self.integ.tau_new, self.fmax_bits, self.p.mk, self._ft_mass], device=dev)
+        if self.acc_input is not None:
+            self.acc_input.launch(self)
         wp.launch(fold_fmax, dim=FMAX_SLOTS, inputs=[self.ictl, self.fmax_bits], device=dev)
         if self.cfg.visco == 2:
             # T is used by the next evaluation: copy (a Python-side swap would be frozen
@@ -812,6 +822,9 @@ def run_case(outdir, case, device, overrides, stable=False, restart=None, quiet=
         log(f"Note: {note}")
     if sim.motion_table.nobj:
         log(f"Motion: {sim.motion_table.nobj} objects, {len(sim.motion_table.segments)} segments")
+    if sim.acc_input is not None:
+        for line in sim.acc_input.describe():
+            log(line)
     log(f"Particles: {sim.n0} ({sim.nbound} bound, {sim.nfluid0} fluid); capacity {sim.capacity}")
     if sim.floating is not None:
         for line in sim.floating.describe():

@@ -34,8 +34,13 @@ axisp1, Rot(theta) that rotation):
     rotadvfile  x -> c + E(tau) E(tau')^T (x - c) between times tau' and tau (E: Euler rotation
           of the file's angles, centre c)
     pathfile    movecenter true:  x(tau) = c + D(tau) + E(tau) E(0)^T (x0 - c)
-                movecenter false: x(tau) = c + E(tau) E(0)^T (x0 + D(tau) - c)
+                movecenter false: each step x <- c + dE (x + dD - c) (translated, then turned
+                about the fixed centre: dE = E(tau) E(tau')^T, dD = D(tau) - D(tau'))
                 (D(tau) = P(tau + T0) - P(T0), the file's translation)
+The sense of rotation is DualSPHysics's (checked against DualSPHysics 5.4 on moving blocks):
+a movement angle theta about axisp1 -> axisp2 turns clockwise seen from axisp2 towards
+axisp1 (mvrot*, mvcir*, mvrotfile), while the Euler angles of mvrotadvfile/mvpathfile are
+right-handed about their axes (``physics/motion_files.py``).
 Each step (after the particle update, as DualSPHysics's RunMotion) one thread composes, per
 object in parent-first order, the rigid increments of its segments over [t, t + dt] into its
 own transform O (in its parent's frame) and its world transform W = W_parent O; each moving
@@ -139,7 +144,8 @@ def _angle_unit(m) -> float:
 
 
 def _rot_np(p, p1, p2, th):
-    u = (p2 - p1) / np.linalg.norm(p2 - p1)
+    """Host twin of ``_rot_axis``: p turned by the movement angle th about p1 -> p2."""
+    u = (p1 - p2) / np.linalg.norm(p2 - p1)
     r = p - p1
     return p1 + r * math.cos(th) + np.cross(u, r) * math.sin(th) + u * (u @ r) * (1 - math.cos(th))
 
@@ -423,10 +429,12 @@ TWO_PI = 2.0 * math.pi
 
 @wp.func
 def _rot_axis(p1: wp.vec3d, p2: wp.vec3d, th: wp.float64) -> wp.mat33d:
-    """Rotation matrix by th [rad] about the direction p1 -> p2 (Rodrigues)."""
+    """Rotation matrix of a movement angle th [rad] about the axis p1 -> p2: DualSPHysics
+    turns by th clockwise seen from p2 towards p1, i.e. by -th in the right-handed sense
+    about u = (p2 - p1)/|p2 - p1| (Rodrigues with -th)."""
     u = wp.normalize(p2 - p1)
     c = wp.cos(th)
-    s = wp.sin(th)
+    s = -wp.sin(th)
     k = wp.mat33d(wp.float64(0.0), -u[2], u[1], u[2], wp.float64(0.0), -u[0], -u[1], u[0],
                   wp.float64(0.0))
     return wp.identity(n=3, dtype=wp.float64) + k * s + (k * k) * (wp.float64(1.0) - c)
@@ -496,7 +504,7 @@ def _lin_vel(s: MotionSeg, tau: wp.float64, times: wp.array(dtype=wp.float64),
                         s.v[1] * tp * s.a[1] * wp.cos(tp * s.a[1] * tau + s.ph[1]),
                         s.v[2] * tp * s.a[2] * wp.cos(tp * s.a[2] * tau + s.ph[2]))
     if s.kind == 7 or s.kind == 8 or s.kind == 9:
-        u = wp.normalize(s.p2 - s.p1)
+        u = wp.normalize(s.p1 - s.p2)      # the sense of _rot_axis
         r = _lin_pos(s, tau, times, values, angles)
         return wp.cross(u * _theta_rate(s, tau, times, angles), r - s.p1)
     if s.kind == 10:
@@ -567,9 +575,8 @@ def _seg_increment(s: MotionSeg, ta: wp.float64, te: wp.float64,
             de = _path_d(s, te, times, values)
             if (s.flags & 2) != 0:      # the centre moves with the path
                 g.T = c + de - g.R * (c + da)
-            else:
-                e0 = _euler_at(s, wp.float64(0.0), times, angles)
-                g.T = g.T + ee * wp.transpose(e0) * (de - da)
+            else:                       # translated, then turned about the fixed centre
+                g.T = g.T + g.R * (de - da)
     elif s.kind != 0:
         g.T = _lin_pos(s, te, times, values, angles) - _lin_pos(s, ta, times, values, angles)
     return g
@@ -591,7 +598,7 @@ def _seg_velocity(s: MotionSeg, tau: wp.float64, times: wp.array(dtype=wp.float6
     g.w = wp.vec3d(wp.float64(0.0), wp.float64(0.0), wp.float64(0.0))
     g.v0 = g.w
     if _is_rotation(s.kind):
-        g.w = wp.normalize(s.p2 - s.p1) * _theta_rate(s, tau, times, angles)
+        g.w = wp.normalize(s.p1 - s.p2) * _theta_rate(s, tau, times, angles)
         g.v0 = -wp.cross(g.w, s.p1)
     elif s.kind == 12 or s.kind == 13:
         t = tau + times[s.r0]
@@ -605,8 +612,7 @@ def _seg_velocity(s: MotionSeg, tau: wp.float64, times: wp.array(dtype=wp.float6
             if (s.flags & 2) != 0:
                 g.v0 = dv - wp.cross(g.w, c + _path_d(s, tau, times, values))
             else:
-                e0 = _euler_at(s, wp.float64(0.0), times, angles)
-                g.v0 = _euler_at(s, tau, times, angles) * wp.transpose(e0) * dv - wp.cross(g.w, c)
+                g.v0 = dv - wp.cross(g.w, c)
     elif s.kind != 0:
         g.v0 = _lin_vel(s, tau, times, values, angles)
     return g

@@ -13,13 +13,15 @@ File names resolve as DualSPHysics resolves them: relative names against the cas
 (gencase copies the files named in the case there, as GenCase does), absolute names as they
 are.
 
-Euler angles (``axes`` = three of X, Y, Z, e.g. "XYZ" or "ZYZ"; angles a1, a2, a3 about them):
-    intrinsic (rotating axes):  R = R_i(a1) R_j(a2) R_k(a3)
-    extrinsic (fixed axes):     R = R_k(a3) R_j(a2) R_i(a1)
+Euler angles (``axes`` = three of X, Y, Z, e.g. "XYZ" or "ZYZ"; angles a1, a2, a3 about them),
+as DualSPHysics 5.4 composes them (measured on moving blocks: its ``intrinsic`` flag selects
+the product that other conventions call extrinsic, and the reverse):
+    intrinsic false:  R = R_i(a1) R_j(a2) R_k(a3)
+    intrinsic true:   R = R_k(a3) R_j(a2) R_i(a1)
 with R_x(a) the right-handed rotation by a [rad] about axis x.  Angular velocity of R(t) for
 constant rates (a1', a2', a3') (linear interpolation between rows):
-    intrinsic  w = a1' e_i + a2' R_i e_j + a3' R_i R_j e_k
-    extrinsic  w = a3' e_k + a2' R_k e_j + a1' R_k R_j e_i
+    intrinsic false  w = a1' e_i + a2' R_i e_j + a3' R_i R_j e_k
+    intrinsic true   w = a3' e_k + a2' R_k e_j + a1' R_k R_j e_i
 """
 
 from __future__ import annotations
@@ -155,7 +157,7 @@ def euler_matrix(ang: wp.vec3d, axes: int, intrinsic: int) -> wp.mat33d:
     ri = axis_rotation(axes / 9, ang[0])
     rj = axis_rotation((axes / 3) % 3, ang[1])
     rk = axis_rotation(axes % 3, ang[2])
-    if intrinsic != 0:
+    if intrinsic == 0:
         return ri * rj * rk
     return rk * rj * ri
 
@@ -166,7 +168,7 @@ def euler_omega(ang: wp.vec3d, rate: wp.vec3d, axes: int, intrinsic: int) -> wp.
     i = axes / 9
     j = (axes / 3) % 3
     k = axes % 3
-    if intrinsic != 0:
+    if intrinsic == 0:
         ri = axis_rotation(i, ang[0])
         rj = axis_rotation(j, ang[1])
         return unit_axis(i) * rate[0] + (ri * unit_axis(j)) * rate[1] + \

@@ -33,7 +33,9 @@ def motion_block():
 
 
 def rot(p, th):
-    u = (AX2 - AX1) / np.linalg.norm(AX2 - AX1)
+    """p turned by the movement angle th about AX1 -> AX2: DualSPHysics turns clockwise seen
+    from AX2 towards AX1 (right-handed about AX1 - AX2)."""
+    u = (AX1 - AX2) / np.linalg.norm(AX2 - AX1)
     r = p - AX1
     return AX1 + r * math.cos(th) + np.cross(u, r) * math.sin(th) + u * (u @ r) * (1 - math.cos(th))
 
@@ -66,7 +68,7 @@ def analytic(p, T):
             if kind == "lin":
                 v = df(T - t0)
             else:
-                u = (AX2 - AX1) / np.linalg.norm(AX2 - AX1)
+                u = (AX1 - AX2) / np.linalg.norm(AX2 - AX1)
                 v = np.cross(u * df(T - t0), p - AX1)
     return p, v
 

@@ -40,9 +40,16 @@ def rot(u, th):
 E = {"X": (1, 0, 0), "Y": (0, 1, 0), "Z": (0, 0, 1)}
 
 
+def turn(p1, p2, th):
+    """The rotation of a movement angle th about the axis p1 -> p2 in DualSPHysics's sense
+    (clockwise seen from p2 towards p1; measured with DualSPHysics 5.4)."""
+    return rot(np.subtract(p1, p2), th)
+
+
 def euler(a, axes, intrinsic):
+    """DualSPHysics 5.4's Euler rotation (measured): intrinsic false R1 R2 R3, true R3 R2 R1."""
     r = [rot(E[c], v) for c, v in zip(axes, a)]
-    return r[0] @ r[1] @ r[2] if intrinsic else r[2] @ r[1] @ r[0]
+    return r[2] @ r[1] @ r[0] if intrinsic else r[0] @ r[1] @ r[2]
 
 
 A1, A2 = np.array([0.3, 0.0, 0.2]), np.array([0.3, 1.0, 0.2])     # an axis along y
@@ -56,7 +63,11 @@ AR = 0.8 * np.sin(5 * TR)                            # mvrotfile [rad]
 TA = np.linspace(0.0, 0.3, 13)
 AA = np.stack([40 * TA, -25 * TA ** 2 * 10, 30 * np.sin(8 * TA)], axis=1)    # degrees
 TP = np.linspace(0.0, 0.3, 7)
-PP = np.stack([0.1 * TP, 0.05 * np.sin(4 * TP), 0.02 * TP, 60 * TP, 20 * TP, -45 * TP], axis=1)
+# translation until 0.15 s, rotation after it: movecenter false (translate, then turn about
+# the fixed centre, step by step) then has the closed form c + R (x0 + D - c)
+TT, TA2 = np.minimum(TP, 0.15), np.maximum(TP - 0.15, 0.0)
+PP = np.stack([0.1 * TT, 0.05 * np.sin(4 * TT), 0.02 * TT, 60 * TA2 + 5, 20 * TA2,
+               -45 * TA2 - 10], axis=1)
 
 
 def write_files(folder):
@@ -114,8 +125,6 @@ def motion_block():
 
 def expected(T):
     """{mkbound: x -> position at T} from the template's definitions."""
-    u = (A2 - A1) / np.linalg.norm(A2 - A1)
-
     def about(p, c, R):
         return c + (p - c) @ R.T
 
@@ -130,7 +139,7 @@ def expected(T):
         if T > 0.18:
             s = T - 0.18
             th += 25 * D2R * (math.sin(2 * math.pi * 4 * s + 30 * D2R) - math.sin(30 * D2R))
-        return p + (A1 + rot(u, th) @ (REF - A1)) - REF
+        return p + (A1 + turn(A1, A2, th) @ (REF - A1)) - REF
 
     def rectfile(p):
         if T <= 0.03:
@@ -142,7 +151,7 @@ def expected(T):
         return p + d + (np.array([0, 0, 0.05 + 0.5 * (T - 0.28)]) if T > 0.28 else 0)
 
     def rotfile(p):
-        return about(p, A1, rot(u, np.interp(T, TR, AR) - AR[0]))
+        return about(p, A1, turn(A1, A2, np.interp(T, TR, AR) - AR[0]))
 
     def adv(p):
         tf = max(T - 0.01, 0.0)
@@ -162,8 +171,8 @@ def expected(T):
     def nested(p):
         own = p + np.array([0.3, 0, 0]) * min(max(T - 0.05, 0.0), 0.1)
         if T > 0.15:
-            own = about(own, A1, rot(u, -300 * D2R * (T - 0.15)))
-        return own @ rot((0, 0, 1), 90 * D2R * T).T
+            own = about(own, A1, turn(A1, A2, -300 * D2R * (T - 0.15)))
+        return own @ turn((0, 0, 0), (0, 0, 1), 90 * D2R * T).T
 
     return {1: cir, 2: rectfile, 3: rotfile, 4: adv, 5: path(True), 6: path(False), 7: nested}
 
