@@ -222,7 +222,7 @@ class Simulation:
         self.floating = None
         if "floatings" in case.blocks or np.any(np.asarray(case.particles["type"]) == TYPE_FLOATING):
             from .physics import floating as ftmod
-            bodies = ftmod.parse_floatings(case, prm, self.dim, bool(self.per_axes.any()))
+            bodies = ftmod.parse_floatings(case, prm, self.dim)
             if bodies:
                 self.floating = ftmod.Floating(bodies, device, float(prm.get("FtPause", 0.0)),
                                                int(np.max(case.particles["mk"])))

@@ -32,10 +32,22 @@ DualSPHysics does: a free fall from rest gives V_n = g t_n and
 z_n - z_0 = sum_k dt_k V_k = g (t_n^2 - sum_k dt_k^2)/2 (first order in dt, not g t^2/2).
 ``FtPause`` [s]: bodies are frozen while t^n < FtPause.
 
-Units SI.  Not supported (exit 2, naming the tag): ``<linearvel>``, ``<angularvel>``,
-``<linearforce>``, ``<angularforce>`` (imposed motion/forces), ``<masspart>`` other than
-``distributed_bodymass``, RigidAlgorithm other than 1 (DEM/Chrono), periodic boundaries, MPI
-ranks (a body's sums need all of its particles).
+Imposed velocities (``<linearvel>``, ``<angularvel>``; JSphCpuSingle::FtApplyImposedVel):
+the components of V' (W') given at the step's start time t^n replace the computed ones before
+the DOF constraints; a table of ``<vel time x y z/>`` (a missing component 0, ``none``: that
+component stays free) or a data file (``file``: columns time, x, y, z; physics/motion_files.py),
+linear in time between rows and held outside them; in an interval next to a ``none`` the
+component is free.  So the body's centre moves with the imposed velocity of the step before
+(c^{n+1} = c^n + dt V^n): with ``linearvelini`` equal to a constant imposed U, c(t) = c0 + U t.
+
+Periodic boundaries: the particles of a body are wrapped by the cell division as any other;
+the body's centre is wrapped by the same period vectors after each update, and every
+distance from the centre (torque arms, the rigid velocity W x (x - c)) is taken to the
+nearest periodic image, so a body crossing a periodic limit moves on unchanged.
+
+Units SI.  Not supported (exit 2, naming the tag): ``<linearforce>``, ``<angularforce>``
+(imposed forces), ``<masspart>`` other than ``distributed_bodymass``, RigidAlgorithm other
+than 1 (DEM/Chrono), MPI ranks (a body's sums need all of its particles).
 ``<linearvelini>``/``<angularvelini>`` set the initial V, W and the particles' velocities.
 
 GPU shape: every kernel reads dt, t and the halt flag from the device control words; per
@@ -52,14 +64,17 @@ import warp as wp
 
 from ..errors import InputError
 from ..state import Consts
+from . import motion_files as mf
+from .periodic import nearest_image, wrap_position
 
 TYPE_FLOATING = 2
 
 SUPPORTED_CHILDREN = {"center", "inertia", "inertiafull", "translationDOF", "rotationDOF",
-                      "linearvelini", "angularvelini", "massbody", "rhopbody", "masspart"}
-UNSUPPORTED_CHILDREN = {"linearvel": "imposed linear velocity", "angularvel":
-                        "imposed angular velocity", "linearforce": "external linear force",
+                      "linearvelini", "angularvelini", "massbody", "rhopbody", "masspart",
+                      "linearvel", "angularvel"}
+UNSUPPORTED_CHILDREN = {"linearforce": "external linear force",
                         "angularforce": "external angular force"}
+FREE = 1.0e30       # an imposed-velocity component that is not imposed ("none"; float32-safe)
 
 
 @dataclass
@@ -73,7 +88,9 @@ class FloatingBodies:
     and fomegaace vec3 rad/s^2 (last accelerations), fto_center/fto_vel/fto_omega (the
     values of the current update, committed at the corrector);
     per floating particle (F,): body int32, ridp int32 (particle index, -1 none);
-    mass_mk (max mk + 1,) float32: massp by mk (0 for other mk), read by the interaction.
+    mass_mk (max mk + 1,) float32: massp by mk (0 for other mk), read by the interaction;
+    imposed (B,) vec4i: rows [lin0, lin1) and [ang0, ang1) of the imposed velocity tables
+    imp_times (R,) float64 s and imp_values (R,) vec3d m/s or rad/s (FREE: not imposed).
     """
 
     begin: wp.array
@@ -95,6 +112,9 @@ class FloatingBodies:
     body: wp.array
     ridp: wp.array
     mass_mk: wp.array
+    imposed: wp.array
+    imp_times: wp.array
+    imp_values: wp.array
 
 
 @dataclass
@@ -113,6 +133,34 @@ class BodySpec:
     dof_ang: np.ndarray
     vel0: np.ndarray
     omega0: np.ndarray
+    linear_vel: np.ndarray | None = None     # (rows, 4): time, x, y, z (FREE: not imposed)
+    angular_vel: np.ndarray | None = None
+
+
+def _imposed_table(node, folder):
+    """(rows, 4) float64 of a ``<linearvel>``/``<angularvel>``: from ``file`` or ``<vel>``."""
+    if node.get("file"):
+        path = mf.resolve(node.get("file"), folder, node.line)
+        table = mf.read_table(path, 4)
+        mf.check_times(table[:, 0], path)
+        return table
+    rows = []
+    for v in node.findall("vel"):
+        try:
+            row = [float(v.get("time"))]
+            for k in "xyz":
+                text = str(v.get(k, "0")).strip()
+                row.append(FREE if text.lower() == "none" else float(text))
+        except (TypeError, ValueError):
+            raise InputError(f"<{node.tag}><vel> needs a time and numbers (or none) x, y, z",
+                             line=v.line, valid='<vel time="0" x="1" y="0" z="none"/>') from None
+        rows.append(row)
+    if not rows:
+        raise InputError(f"<{node.tag}> has neither a file nor <vel> rows", line=node.line,
+                         valid='<vel time="0" x="1" y="0" z="0"/> or file="vel.csv"')
+    table = np.array(rows, np.float64)
+    mf.check_times(table[:, 0], f"<{node.tag}> (line {node.line})")
+    return table
 
 
 def _vec(node, default=(0.0, 0.0, 0.0)):
@@ -136,7 +184,7 @@ def _floats(text, n, what, line):
     return np.array(v, np.float64)
 
 
-def parse_floatings(case, prm, dim: int, periodic: bool) -> list:
+def parse_floatings(case, prm, dim: int) -> list:
     """BodySpec per ``<floating>`` of the case (in idp order).  InputError for what is not
     built."""
     node = case.blocks.get("floatings")
@@ -150,9 +198,6 @@ def parse_floatings(case, prm, dim: int, periodic: bool) -> list:
     if int(prm.get("RigidAlgorithm", 1)) != 1:
         raise InputError(f"RigidAlgorithm={int(prm['RigidAlgorithm'])} is not supported for "
                          "floating bodies", valid="RigidAlgorithm 1 (SPH)")
-    if periodic:
-        raise InputError("floating bodies with periodic boundaries are not supported",
-                         line=node.line, valid="remove the periodic keys or the <floatings>")
     rho0 = float(case.constants["rho0"])
     dp = float(case.constants["dp"])
     vol = dp ** dim
@@ -243,9 +288,13 @@ def parse_floatings(case, prm, dim: int, periodic: bool) -> list:
                 dof[:] = (v != 0).astype(float)
         vel0 = _vec(f.find("linearvelini")) * dof_lin
         omega0 = _vec(f.find("angularvelini")) * dof_ang
+        imposed = {k: _imposed_table(f.find(k), case.folder) if f.find(k) is not None else None
+                   for k in ("linearvel", "angularvel")}
         bodies.append(BodySpec(mkbound=mkbound, mk=int(blk.mk), begin=int(blk.begin), count=n,
                                mass=mass, massp=massp, center=center, inertia=inertia,
-                               dof_lin=dof_lin, dof_ang=dof_ang, vel0=vel0, omega0=omega0))
+                               dof_lin=dof_lin, dof_ang=dof_ang, vel0=vel0, omega0=omega0,
+                               linear_vel=imposed["linearvel"],
+                               angular_vel=imposed["angularvel"]))
     floating_mk = {int(b.mk) for b in case.mk_blocks if int(b.type) == TYPE_FLOATING
                    and b.count > 0}
     missing = floating_mk - {b.mk for b in bodies}
@@ -276,6 +325,48 @@ def rot_matrix(a: wp.vec3) -> wp.mat33:
                     -cx * sy * cz + sx * sz, cx * sy * sz + sx * cz, cx * cy)
 
 
+@wp.func
+def imposed_value(times: wp.array(dtype=wp.float64), vals: wp.array(dtype=wp.vec3d), r0: int,
+                  r1: int, t: wp.float64) -> wp.vec3d:
+    """An imposed velocity at t per component (FREE where it is not imposed: ``none`` at an
+    end of the interval holding t)."""
+    free = wp.vec3d(wp.float64(FREE), wp.float64(FREE), wp.float64(FREE))
+    if r1 <= r0:
+        return free
+    if t <= times[r0]:
+        return vals[r0]
+    k = mf.table_row(times, r0, r1, t)
+    if k >= r1:
+        return vals[r1 - 1]
+    a = vals[k - 1]
+    b = vals[k]
+    span = times[k] - times[k - 1]
+    f = wp.float64(1.0)
+    if span > wp.float64(0.0):
+        f = (t - times[k - 1]) / span
+    out = free
+    for j in range(3):
+        if a[j] < wp.float64(0.5 * FREE) and b[j] < wp.float64(0.5 * FREE):
+            out[j] = a[j] + (b[j] - a[j]) * f
+    return out
+
+
+@wp.func
+def with_imposed(v: wp.vec3d, imp: wp.vec3d) -> wp.vec3d:
+    out = v
+    for j in range(3):
+        if imp[j] < wp.float64(0.5 * FREE):
+            out[j] = imp[j]
+    return out
+
+
+@wp.func
+def arm(c: Consts, x: wp.vec3d, centre: wp.vec3d) -> wp.vec3:
+    """x - centre [m] to the nearest periodic image."""
+    return wp.vec3(nearest_image(x - centre, c.dom_lo, c.dom_hi, c.per_axes, c.per_x, c.per_y,
+                                 c.per_z))
+
+
 @wp.kernel
 def ft_ridp(ictl: wp.array(dtype=wp.int32), idp: wp.array(dtype=wp.uint32),
             ptype: wp.array(dtype=wp.uint8), idp0: int, nfp: int,
@@ -301,8 +392,11 @@ def ft_forces(c: Consts, ictl: wp.array(dtype=wp.int32), tctl: wp.array(dtype=wp
               fvel: wp.array(dtype=wp.vec3), fomega: wp.array(dtype=wp.vec3),
               angles: wp.array(dtype=wp.vec3), face: wp.array(dtype=wp.vec3),
               fomegaace: wp.array(dtype=wp.vec3), fto_center: wp.array(dtype=wp.vec3d),
-              fto_vel: wp.array(dtype=wp.vec3), fto_omega: wp.array(dtype=wp.vec3)):
-    """One thread per body: force and torque sums, accelerations, the new V, W and centre."""
+              fto_vel: wp.array(dtype=wp.vec3), fto_omega: wp.array(dtype=wp.vec3),
+              imposed: wp.array(dtype=wp.vec4i), imp_times: wp.array(dtype=wp.float64),
+              imp_values: wp.array(dtype=wp.vec3d)):
+    """One thread per body: force and torque sums, accelerations, the new V, W (imposed
+    components replaced) and centre (wrapped into a periodic domain)."""
     b = wp.tid()
     if ictl[1] != 0:
         return
@@ -317,7 +411,7 @@ def ft_forces(c: Consts, ictl: wp.array(dtype=wp.int32), tctl: wp.array(dtype=wp
         p = ridp[k]
         if p >= 0:
             a = ace[p]
-            d = wp.vec3(pos[p] - cen)
+            d = arm(c, pos[p], cen)
             sl = sl + a
             sa = sa + wp.vec3(a[2] * d[1] - a[1] * d[2], a[0] * d[2] - a[2] * d[0],
                               a[1] * d[0] - a[0] * d[1])
@@ -331,15 +425,21 @@ def ft_forces(c: Consts, ictl: wp.array(dtype=wp.int32), tctl: wp.array(dtype=wp
     aang = wp.cw_mul(aang, dof_ang[b])
     v0 = fvel[b]
     w0 = fomega[b]
-    fto_center[b] = cen + dt * wp.vec3d(v0)
-    fto_vel[b] = wp.cw_mul(wp.vec3(wp.vec3d(v0) + dt * wp.vec3d(acel)), dof_lin[b])
-    fto_omega[b] = wp.cw_mul(wp.vec3(wp.vec3d(w0) + dt * wp.vec3d(aang)), dof_ang[b])
+    fto_center[b] = wrap_position(cen + dt * wp.vec3d(v0), c.dom_lo, c.dom_hi, c.per_axes,
+                                  c.per_x, c.per_y, c.per_z)
+    rows = imposed[b]
+    vn = with_imposed(wp.vec3d(v0) + dt * wp.vec3d(acel),
+                      imposed_value(imp_times, imp_values, rows[0], rows[1], tctl[0]))
+    wn = with_imposed(wp.vec3d(w0) + dt * wp.vec3d(aang),
+                      imposed_value(imp_times, imp_values, rows[2], rows[3], tctl[0]))
+    fto_vel[b] = wp.cw_mul(wp.vec3(vn), dof_lin[b])
+    fto_omega[b] = wp.cw_mul(wp.vec3(wn), dof_ang[b])
     face[b] = acel
     fomegaace[b] = aang
 
 
 @wp.kernel
-def ft_move(ictl: wp.array(dtype=wp.int32), tctl: wp.array(dtype=wp.float64),
+def ft_move(c: Consts, ictl: wp.array(dtype=wp.int32), tctl: wp.array(dtype=wp.float64),
             dtfac: wp.float64, ftpause: wp.float64, ridp: wp.array(dtype=wp.int32),
             body: wp.array(dtype=wp.int32), fto_center: wp.array(dtype=wp.vec3d),
             fto_vel: wp.array(dtype=wp.vec3), fto_omega: wp.array(dtype=wp.vec3),
@@ -357,7 +457,7 @@ def ft_move(ictl: wp.array(dtype=wp.int32), tctl: wp.array(dtype=wp.float64),
     dt = tctl[1] * dtfac
     pn = pos[p] + dt * wp.vec3d(vel[p])
     pos[p] = pn
-    d = wp.vec3(pn - fto_center[b])
+    d = arm(c, pn, fto_center[b])
     w = fto_omega[b]
     v = fto_vel[b]
     vel[p] = wp.vec3(v[0] + (w[1] * d[2] - w[2] * d[1]), v[1] + (w[2] * d[0] - w[0] * d[2]),
@@ -408,6 +508,17 @@ class Floating:
         for b in bodies:
             mass_mk[b.mk] = np.float32(b.massp)
         zeros3 = np.zeros((self.nbody, 3))
+        rows, tables, n = [], [], 0
+        for b in bodies:
+            r = []
+            for table in (b.linear_vel, b.angular_vel):
+                k = 0 if table is None else len(table)
+                r += [n, n + k]
+                if k:
+                    tables.append(table)
+                n += k
+            rows.append(r)
+        table = np.concatenate(tables) if tables else np.zeros((1, 4))
         self.s = FloatingBodies(
             begin=i32(begin), count=i32([b.count for b in bodies]),
             mass=f32([b.mass for b in bodies]), massp=f32([b.massp for b in bodies]),
@@ -421,7 +532,10 @@ class Floating:
             fto_center=wp.zeros(self.nbody, dtype=wp.vec3d, device=dev),
             fto_vel=v3(zeros3), fto_omega=v3(zeros3), body=i32(body),
             ridp=wp.full(self.nfp, -1, dtype=wp.int32, device=dev),
-            mass_mk=wp.array(mass_mk, dtype=float, device=dev))
+            mass_mk=wp.array(mass_mk, dtype=float, device=dev),
+            imposed=wp.array(np.array(rows, np.int32), dtype=wp.vec4i, device=dev),
+            imp_times=wp.array(table[:, 0].copy(), dtype=wp.float64, device=dev),
+            imp_values=wp.array(table[:, 1:].copy(), dtype=wp.vec3d, device=dev))
 
     def initial_velocities(self, parts: dict):
         """Particle velocities V0 + W0 x (x - c) of bodies with linearvelini/angularvelini
@@ -445,9 +559,10 @@ class Floating:
                   inputs=[sim.consts, sim.ictl, sim.tctl, dtfac, self.ftpause, s.ridp, sim.p.pos,
                           sim.d.ace, s.begin, s.count, s.mass, s.massp, s.inertia0, s.dof_lin,
                           s.dof_ang, s.center, s.fvel, s.fomega, s.angles, s.face, s.fomegaace,
-                          s.fto_center, s.fto_vel, s.fto_omega], device=dev)
+                          s.fto_center, s.fto_vel, s.fto_omega, s.imposed, s.imp_times,
+                          s.imp_values], device=dev)
         wp.launch(ft_move, dim=self.nfp,
-                  inputs=[sim.ictl, sim.tctl, dtfac, self.ftpause, s.ridp, s.body, s.fto_center,
+                  inputs=[sim.consts, sim.ictl, sim.tctl, dtfac, self.ftpause, s.ridp, s.body, s.fto_center,
                           s.fto_vel, s.fto_omega, sim.p.pos, sim.p.vel], device=dev)
         if not predictor:
             wp.launch(ft_commit, dim=self.nbody,
@@ -484,6 +599,10 @@ class Floating:
                          f"translation {b.dof_lin.astype(int).tolist()} rotation "
                          f"{b.dof_ang.astype(int).tolist()}; v0 {b.vel0.tolist()} w0 "
                          f"{b.omega0.tolist()}")
+            for name, table in (("linear", b.linear_vel), ("angular", b.angular_vel)):
+                if table is not None:
+                    lines.append(f"    imposed {name} velocity: {len(table)} rows "
+                                 f"{table[0, 0]:.6g}..{table[-1, 0]:.6g} s")
         return lines
 
     def status_lines(self, state=None) -> list:

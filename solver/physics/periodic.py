@@ -110,3 +110,28 @@ def wrap_position(p: wp.vec3d, lo: wp.vec3d, hi: wp.vec3d, axes: wp.vec3i, px: w
         elif q[2] < lo[2]:
             q = q + pz
     return q
+
+
+@wp.func
+def nearest_image(d: wp.vec3d, lo: wp.vec3d, hi: wp.vec3d, axes: wp.vec3i, px: wp.vec3d,
+                  py: wp.vec3d, pz: wp.vec3d) -> wp.vec3d:
+    """The periodic image of a separation d [m] nearest to zero along the periodic axes
+    (shifted by -+ the period vector where |d| exceeds half the domain length)."""
+    q = d
+    half = (hi - lo) * wp.float64(0.5)
+    if axes[0] != 0:
+        if q[0] > half[0]:
+            q = q - px
+        elif q[0] < -half[0]:
+            q = q + px
+    if axes[1] != 0:
+        if q[1] > half[1]:
+            q = q - py
+        elif q[1] < -half[1]:
+            q = q + py
+    if axes[2] != 0:
+        if q[2] > half[2]:
+            q = q - pz
+        elif q[2] < -half[2]:
+            q = q + pz
+    return q

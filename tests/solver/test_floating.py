@@ -281,10 +281,16 @@ def _expect_input_error(case, text):
     assert text in exc.value.message()
 
 
-@pytest.mark.parametrize("tag", ["linearvel", "angularforce", "linearforce", "angularvel"])
+@pytest.mark.parametrize("tag", ["angularforce", "linearforce"])
 def test_unbuilt_floating_options_are_input_errors(tag):
     case = body_case(fluid=False, floating_children=[XmlNode(tag=tag, attrib={"file": "x.csv"})])
     _expect_input_error(case, f"<floating><{tag}>")
+
+
+@pytest.mark.parametrize("tag", ["linearvel", "angularvel"])
+def test_imposed_velocity_file_missing_is_input_error(tag):
+    case = body_case(fluid=False, floating_children=[XmlNode(tag=tag, attrib={"file": "x.csv"})])
+    _expect_input_error(case, "'x.csv' not found")
 
 
 def test_other_unsupported_floating_settings():
@@ -293,9 +299,6 @@ def test_other_unsupported_floating_settings():
     case = body_case(fluid=False, floating_children=[XmlNode(tag="masspart",
                                                              attrib={"value": "0.1"})])
     _expect_input_error(case, "<masspart>")
-    case = body_case(fluid=False)
-    case.blocks["periodic"] = XmlNode(tag="periodic", attrib={"x": "true"})
-    _expect_input_error(case, "periodic")
 
 
 def test_dof_constraints_fix_the_body(tmp_path):
@@ -360,3 +363,93 @@ def test_body_leaving_the_domain_stops_the_run(tmp_path, capsys):
                      domain=([-1.0, -1.0, 0.2], [1.0, 1.0, 1.0]))
     assert cb.run_cli(case, tmp_path, "--tmax", "0.3", "--tout", "0.1") == 1
     assert "floating particle left the domain" in capsys.readouterr().err
+
+
+def test_imposed_velocities_per_component(tmp_path):
+    """No fluid, fixed dt: <linearvel> imposes x (a table, linear between rows) and leaves z
+    free (none): z falls as the free fall, x follows the imposed velocity of the step before
+    (c^{n+1} = c^n + dt V^n, V^n = U(t^{n-1})); <angularvel> from a file spins the body at the
+    file's rate."""
+    dt = 1e-3
+    (tmp_path / "spin.csv").write_text("time,x,y,z\n0,0,2.0,0\n1,0,2.0,0\n")
+    lin = XmlNode(tag="linearvel", children=[
+        XmlNode(tag="vel", attrib={"time": "0", "x": "0.5", "y": "0", "z": "none"}),
+        XmlNode(tag="vel", attrib={"time": "0.2", "x": "1.5", "y": "0", "z": "none"})])
+    ang = XmlNode(tag="angularvel", attrib={"file": "spin.csv"})
+    case = body_case(fluid=False, walls=False, body_n=(4, 3), rhob=700.0,
+                     floating_children=[lin, ang],
+                     params={"DtFixed": dt, "DtIni": dt}, domain=([-1.0, -1.0, -1.0], [1.0, 1.0, 1.0]))
+    assert cb.run_cli(case, tmp_path, "--tmax", "0.1", "--tout", "0.05") == 0
+    (a0, at0), _, (a1, at1) = parts_of(tmp_path)
+    n = at1["step"]
+    c0, c1 = at0["floating_center"][0], at1["floating_center"][0]
+    ux = lambda t: 0.5 + 5.0 * t
+    dx = sum(dt * ux((k - 1) * dt) for k in range(1, n))      # V^0 = 0 (no linearvelini)
+    np.testing.assert_allclose(c1[0] - c0[0], dx, rtol=1e-6)
+    np.testing.assert_allclose(c1[2] - c0[2], -9.81 * dt * dt * n * (n - 1) / 2, rtol=2e-6)
+    np.testing.assert_allclose(at1["floating_fvel"][0][0], ux((n - 1) * dt), rtol=1e-6)
+    np.testing.assert_allclose(at1["floating_fomega"][0], [0.0, 2.0, 0.0], rtol=1e-6)
+    np.testing.assert_allclose(at1["floating_angles"][0][1], 2.0 * n * dt, rtol=1e-5)
+
+
+def channel_case(dp=0.02, length=0.56, depth=0.2, body_lo=(0.44, 0.0, 0.08), body_n=(5, 3),
+                 kids=(), rhob=1000.0):
+    """2-D channel periodic in x: floor (2 layers) and water at rest over x in [0, length),
+    a floating box (mkbound 1) in the water."""
+    xs = (0.0, length - dp)
+    floor = cb.nodes((xs[0], 0, -dp), (xs[1], 0, 0.0), dp, 2)
+    hi = (body_lo[0] + (body_n[0] - 1) * dp, 0, body_lo[2] + (body_n[1] - 1) * dp)
+    body = cb.nodes(body_lo, hi, dp, 2)
+    fl = cb.nodes((xs[0], 0, dp), (xs[1], 0, depth), dp, 2)
+    kb = set(map(tuple, np.round(body / dp).astype(np.int64)))
+    fl = fl[[tuple(k) not in kb for k in np.round(fl / dp).astype(np.int64)]]
+    ctes = cb.constants(2, dp, depth, coefh=1.0, speedsound=15.0)
+    pos = np.concatenate([floor, body, fl])
+    nb, nf, nw = len(floor), len(body), len(fl)
+    ctes = dict(ctes, pointmin=pos.min(0).tolist(), pointmax=pos.max(0).tolist())
+    rho = np.full(len(pos), ctes["rho0"], np.float32)
+    rho[nb + nf:] = cb.hydrostatic_rho(fl, ctes, dp)
+    parts = {"pos": pos, "vel": np.zeros((len(pos), 3), np.float32), "rho": rho,
+             "idp": np.arange(len(pos), dtype=np.uint32),
+             "mk": np.concatenate([np.full(nb, 10), np.full(nf, 11), np.full(nw, 1)]).astype(np.uint16),
+             "type": np.concatenate([np.zeros(nb), np.full(nf, 2), np.full(nw, 3)]).astype(np.uint8)}
+    blocks = [MkBlock(mk=10, type=0, begin=0, count=nb, mkbound=0),
+              MkBlock(mk=11, type=2, begin=nb, count=nf, mkbound=1),
+              MkBlock(mk=1, type=3, begin=nb + nf, count=nw, mkfluid=0)]
+    fb = XmlNode(tag="floatings", children=[XmlNode(tag="floating", attrib={
+        "mkbound": "1", "rhopbody": repr(rhob)}, children=list(kids))])
+    prm = {"StepAlgorithm": 2, "Kernel": 2, "ViscoTreatment": 1, "Visco": 0.05,
+           "DensityDT": 1, "DensityDTvalue": 0.1}
+    return CaseData(name="Channel", particles=parts, constants=ctes, parameters=prm,
+                    mk_blocks=blocks, blocks={"floatings": fb, "periodic": XmlNode(
+                        tag="periodic", attrib={"x": "true"})})
+
+
+def test_imposed_velocity_across_periodic_limit(tmp_path):
+    """A periodic channel (x): a body moving with its imposed velocity U (linearvelini = U)
+    crosses the periodic limit; its centre is c0 + U t exactly (wrapped by the period) and its
+    particles keep their rigid shape about it."""
+    U, dp, length = 0.5, 0.02, 0.56
+    kids = [XmlNode(tag="linearvelini", attrib={"x": repr(U), "y": "0", "z": "0"}),
+            XmlNode(tag="linearvel", children=[XmlNode(tag="vel", attrib={
+                "time": "0", "x": repr(U), "y": "0", "z": "0"})]),
+            XmlNode(tag="angularvel", children=[XmlNode(tag="vel", attrib={
+                "time": "0", "x": "0", "y": "0", "z": "0"})])]
+    case = channel_case(dp=dp, length=length, kids=kids)
+    assert cb.run_cli(case, tmp_path, "--tmax", "0.3", "--tout", "0.05") == 0
+    parts = parts_of(tmp_path)
+    a0, at0 = parts[0]
+    c0 = np.asarray(at0["floating_center"][0])
+    p0 = body_rows(a0)[0]
+    xlo = -dp / 2                       # the periodic domain: particle extent + dp/2
+    for a, at in parts[1:]:
+        c = at["floating_center"][0]
+        want = c0[0] + U * at["time"]
+        want -= length * np.floor((want - xlo) / length)
+        np.testing.assert_allclose(c[0], want, rtol=0, atol=1e-9)
+        np.testing.assert_allclose(c[2], c0[2], atol=1e-12)
+        p = body_rows(a)[0]
+        d = (p[:, 0] - c[0] + 0.5 * length) % length - 0.5 * length
+        np.testing.assert_allclose(np.sort(d), np.sort(p0[:, 0] - c0[0]), atol=1e-9)
+        np.testing.assert_allclose(np.sort(p[:, 2]), np.sort(p0[:, 2]), atol=1e-9)
+    assert c[0] < c0[0]                 # it crossed the limit
