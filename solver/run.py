@@ -403,7 +403,7 @@ class Simulation:
                              f"is outside RhopOutMin..RhopOutMax = {c.rhopmin}..{c.rhopmax}",
                              valid="fix the case or the RhopOut limits")
         if self.motion is not None:
-            saved = self.tctl.numpy()
+            saved = self.tctl.numpy().copy()     # on the CPU numpy() is a view
             tmp = saved.copy()
             tmp[T_DT] = 0.0
             self.tctl.assign(tmp)

@@ -664,9 +664,10 @@ def motion_objects(segs: wp.array(dtype=MotionSeg), obj_first: wp.array(dtype=wp
             tw.v0 = wp_.R * tw.v0 - wp.cross(pw, wp_.T) + ptw.v0
             tw.w = pw + ptw.w
         world[o] = w_new
-        st = Rigid()
-        st.R = w_new.R * wp.transpose(w_old.R)
-        st.T = w_new.T - st.R * w_old.T
+        st = _identity()
+        if tb > t:      # dt = 0 (the velocities at the start, a restart): exactly no step
+            st.R = w_new.R * wp.transpose(w_old.R)
+            st.T = w_new.T - st.R * w_old.T
         step[o] = st
         twist[o] = tw
 

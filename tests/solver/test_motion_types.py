@@ -248,3 +248,31 @@ def test_missing_motion_file_exit_2(tmp_path, capsys):
     assert cb.run_cli(case, tmp_path, "--tmax", "0.01") == 2
     err = capsys.readouterr().err
     assert "rect.csv" in err and "not found" in err, err
+
+
+def test_restart_keeps_motion_and_acceleration_state(tmp_path):
+    """--stable: a run restarted from its second part writes the same later parts, bit for
+    bit, as the run without the restart (the objects' transforms are restored from the part;
+    the accelerated fluid goes on with the same frame acceleration)."""
+    a, b = tmp_path / "a", tmp_path / "b"
+    for d in (a, b):
+        d.mkdir()
+        write_files(d)
+    case = build_case()
+    case.blocks["accinputs"] = X("accinputs", [X("accinput", [
+        X("acccentre", x=3.05, y=0.05, z=0.1), X("globalgravity", value=1),
+        X("acctimes", [X("timevalue", time=0, linx=1, angz=2), X("timevalue", time=1, linx=-1,
+                                                                  angz=-2)])], mkfluid=0)])
+    args = ["--tmax", "0.12", "--tout", "0.03", "--stable"]
+    assert cb.run_cli(case, a, *args) == 0
+    cb.write(case, b)
+    assert cb.run_cli(case, b, *args, "--restart", str(a / "data" / "Part_0002.h5")) == 0
+    pa = [read_part(p) for p in list_parts(a)]
+    pb = [read_part(p) for p in list_parts(b)]
+    assert len(pa) == 5 and len(pb) == 2
+    for (xa, ta), (xb, tb) in zip(pa[3:], pb):
+        assert ta["time"] == tb["time"] and ta["step"] == tb["step"]
+        for k in xa:
+            assert np.array_equal(xa[k], xb[k]), k
+    fl = pa[-1][0]["type"] == 3
+    assert np.abs(pa[-1][0]["vel"][fl][:, 0]).max() > 0.05      # the input moved the fluid
