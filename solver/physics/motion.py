@@ -72,6 +72,14 @@ _ANGULAR = (K_ROT, K_ROTACE, K_ROTSINU, K_CIR, K_CIRACE, K_CIRSINU)
 _FAMILY = {K_RECT: "lin", K_RECTACE: "lin", K_ROT: "ang", K_ROTACE: "ang", K_CIR: "ang",
            K_CIRACE: "ang", K_RECTSINU: "sinlin", K_ROTSINU: "sinang", K_CIRSINU: "sinang"}
 OBJECT_TAGS = ("obj", "objreal")
+_AXIS = {"axisp1", "axisp2"}
+_CHILDREN = {K_NONE: set(), K_RECT: {"vel"}, K_RECTACE: {"velini", "ace"},
+             K_ROT: {"vel"} | _AXIS, K_ROTACE: {"ace", "velini"} | _AXIS,
+             K_CIR: {"vel", "ref"} | _AXIS, K_CIRACE: {"ace", "velini", "ref"} | _AXIS,
+             K_RECTSINU: {"freq", "ampl", "phase"}, K_ROTSINU: {"freq", "ampl", "phase"} | _AXIS,
+             K_CIRSINU: {"freq", "ampl", "phase", "ref"} | _AXIS, K_RECTFILE: {"file"},
+             K_ROTFILE: {"file"} | _AXIS, K_ROTADVFILE: {"file", "center", "intrinsic", "axes"},
+             K_PATHFILE: {"file", "center", "movecenter", "intrinsic", "axes"}}
 
 
 @wp.struct
@@ -374,6 +382,11 @@ def parse_motion(node, mk_blocks, tmax: float, folder: str = "") -> MotionTable:
             if c.tag not in KINDS:
                 raise InputError(f"movement <{c.tag}> is not known", line=c.line,
                                  valid="movements: " + ", ".join(sorted(KINDS)))
+            for k in c.children:
+                if k.tag not in _CHILDREN[KINDS[c.tag]]:
+                    raise InputError(f"<{c.tag}><{k.tag}> is not known", line=k.line,
+                                     valid=f"<{c.tag}> takes " + (", ".join(
+                                         sorted(_CHILDREN[KINDS[c.tag]])) or "no elements"))
             try:
                 moves[int(float(c.get("id")))] = c
             except (TypeError, ValueError):

@@ -4,6 +4,7 @@ rotation, sinusoidal translation and rotation, in one chain (GenCase_CaseTemplat
 import math
 
 import numpy as np
+import pytest
 
 import casebuild as cb
 from sphsolver.io import XmlNode, list_parts, read_part
@@ -100,9 +101,13 @@ def test_motion_chain_is_exact(tmp_path):
     assert np.abs(a["pos"][sel] - p0).max() > 0.02
 
 
-def test_unknown_movement_exit_2(tmp_path, capsys):
+@pytest.mark.parametrize("move,text", [
+    (X("mvspin", id=1, duration=1), "mvspin"),
+    (X("mvrect", [X("velocity", x=1)], id=1, duration=1), "<mvrect><velocity>"),
+])
+def test_unknown_movement_exit_2(tmp_path, capsys, move, text):
     case = cb.dambreak_val2d(dp=0.05)
-    case.blocks["motion"] = X("motion", [X("objreal", [X("begin", mov=1, start=0),
-                                                       X("mvspin", id=1, duration=1)], ref=0)])
+    case.blocks["motion"] = X("motion", [X("objreal", [X("begin", mov=1, start=0), move],
+                                           ref=0)])
     assert cb.run_cli(case, tmp_path, "--tmax", "0.01") == 2
-    assert "mvspin" in capsys.readouterr().err
+    assert text in capsys.readouterr().err
