@@ -286,9 +286,10 @@ def _segment(m, kind, oid, t, t1, tau, chain, refs, tables):
             if m.find("ref") is None:
                 raise InputError(f"<{m.tag}> has no <ref x y z>", line=m.line,
                                  valid="the point that circles the axis")
-            # movements of one object naming the same ref point share it, as DualSPHysics
-            # shares equal axis points: it goes on circling from where the last one left it
-            key = tuple(_vec(m, "ref"))
+            # each movement circles its own ref point (measured with DualSPHysics 5.4: a
+            # circle after another starts from its own <ref>), carried on when the chain
+            # comes back to the same movement
+            key = id(m)
             r = refs.get(key, _vec(m, "ref"))
             s.ref = wp.vec3d(*r)
             if math.isfinite(t1):

@@ -75,3 +75,18 @@ def test_bad_accinput_exit_2(tmp_path, capsys, inp, text):
     case = two_blocks(X("accinputs", [inp]))
     assert cb.run_cli(case, tmp_path, "--tmax", "0.001") == 2
     assert text in capsys.readouterr().err
+
+
+def test_frame_acceleration_on_a_floating_body(tmp_path):
+    """mkbound of a floating body: the input enters the body's force sum, so with global
+    gravity off the body (no fluid) accelerates at exactly A: V_n = A t_n, no fall."""
+    from test_floating import body_case
+    acc = X("accinputs", [X("accinput", [X("globalgravity", value=0), X("acctimes", [
+        X("timevalue", time=0, linx=2.0), X("timevalue", time=1, linx=2.0)])], mkbound=1)])
+    case = body_case(fluid=False, walls=False, body_n=(3, 3), params={"DtFixed": DT, "DtIni": DT},
+                     domain=([-1.0, -1.0, -1.0], [1.0, 1.0, 1.0]))
+    case.blocks["accinputs"] = acc
+    assert cb.run_cli(case, tmp_path, "--tmax", "0.05", "--tout", "0.05") == 0
+    a, at = read_part(list_parts(tmp_path)[-1])
+    t = at["step"] * DT
+    np.testing.assert_allclose(at["floating_fvel"][0], [2.0 * t, 0.0, 0.0], rtol=1e-5, atol=1e-7)

@@ -8,7 +8,7 @@ import pytest
 import warp as wp
 
 from sphsolver import division, integrators, interaction, neighbours
-from sphsolver.physics import floating
+from sphsolver.physics import acceleration_input, floating, motion
 from sphsolver.state import Config
 
 
@@ -39,7 +39,8 @@ def test_solver_modules_compile_for_cuda():
     for m in (interaction.pack_kernel.module, division.keys32.module,
               integrators.symplectic_pre.module, neighbours.cell_ranges_kernel.module,
               integrators.make_symplectic_cor(True).module, integrators.make_verlet(True).module,
-              floating.ft_forces.module):
+              floating.ft_forces.module, motion.motion_objects.module,
+              acceleration_input.add_acceleration_input.module):
         assert _compile(m)
     for dt in (wp.vec3d, wp.vec3, wp.float32, wp.uint32, wp.uint16, wp.uint8, wp.int32,
                wp.spatial_vector):

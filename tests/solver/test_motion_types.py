@@ -129,17 +129,16 @@ def expected(T):
         return c + (p - c) @ R.T
 
     def cir(p):
-        th = 0.0
+        # each movement circles its own ref point, from <ref> (DualSPHysics 5.4)
         w0 = 200 * D2R
         seg = [(0.02, 0.10, lambda s: w0 * s),
-               (0.10, 0.18, lambda s: w0 * s - 0.5 * 900 * D2R * s * s)]
+               (0.10, 0.18, lambda s: w0 * s - 0.5 * 900 * D2R * s * s),
+               (0.18, 10.0, lambda s: 25 * D2R * (math.sin(2 * math.pi * 4 * s + 30 * D2R)
+                                                  - math.sin(30 * D2R)))]
         for t0, t1, f in seg:
             if T > t0:
-                th += f(min(T, t1) - t0)
-        if T > 0.18:
-            s = T - 0.18
-            th += 25 * D2R * (math.sin(2 * math.pi * 4 * s + 30 * D2R) - math.sin(30 * D2R))
-        return p + (A1 + turn(A1, A2, th) @ (REF - A1)) - REF
+                p = p + A1 + turn(A1, A2, f(min(T, t1) - t0)) @ (REF - A1) - REF
+        return p
 
     def rectfile(p):
         if T <= 0.03:
