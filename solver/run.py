@@ -859,7 +859,7 @@ def run_case(outdir, case, device, overrides, stable=False, restart=None, quiet=
             sim.floating.restore({k[len("floating_"):]: v for k, v in ratt.items()
                                   if k.startswith("floating_")})
         if sim.motion is not None:
-            if "motion_own" not in ratt:
+            if "motion_world" not in ratt:
                 raise InputError("part has no motion state", file=os.fspath(restart),
                                  valid="a part written by this sphsolver version")
             sim.motion.restore({k[len("motion_"):]: v for k, v in ratt.items()

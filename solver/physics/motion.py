@@ -18,7 +18,7 @@ predecessor is of another family (``JMotionMovActive::NextMov``).
 
 Objects: ``<objreal ref=k>`` moves the boundary of mkbound k; ``<obj>`` (no particles) and
 ``<objreal>`` nest: a child moves with its parent (its axes, ``ref`` points and centres are
-carried by the parent's motion) and by its own movements.  ``<begin mov start finish>``
+carried by the parent's motion, see below) and by its own movements.  ``<begin mov start finish>``
 starts movement ``mov`` at ``start`` [s] and stops the chain at ``finish``; several
 ``<begin>`` run several chains at once.  Chains (``next``) are unrolled on the host into
 time segments [t0, t1) up to TimeMax.
@@ -42,11 +42,14 @@ a movement angle theta about axisp1 -> axisp2 turns clockwise seen from axisp2 t
 axisp1 (mvrot*, mvcir*, mvrotfile), while the Euler angles of mvrotadvfile/mvpathfile are
 right-handed about their axes (``physics/motion_files.py``).
 Each step (after the particle update, as DualSPHysics's RunMotion) one thread composes, per
-object in parent-first order, the rigid increments of its segments over [t, t + dt] into its
-own transform O (in its parent's frame) and its world transform W = W_parent O; each moving
-particle then gets x <- W(t+dt) W(t)^-1 x and the motion's velocity at t + dt,
-v = v_parent(x) + R_parent (w_own x (q - c) + v_own) (q: x in the parent's frame).
-State: O and W per object (float64), saved with each part for exact restarts.
+object in parent-first order, its step over [t, t + dt]: the parent's step, then the rigid
+increments of its own segments; as in DualSPHysics (measured with 5.4 on a nested object)
+the own rotations, circles and centres turn about axes and points carried by the parent's
+transform A(t + dt) (an increment g becomes A g A^-1), while the own translations (mvrect*,
+mvrectsinu, mvrectfile) are made along the world axes.  Each moving particle gets
+x <- step x and the motion's velocity at t + dt (the parent's velocity field plus the own
+one, carried the same way).  State: the world transform W of each object since t = 0
+(float64), saved with each part for exact restarts.
 """
 
 from __future__ import annotations
@@ -574,7 +577,7 @@ def _then(a: Rigid, b: Rigid) -> Rigid:
 def _seg_increment(s: MotionSeg, ta: wp.float64, te: wp.float64,
                    times: wp.array(dtype=wp.float64), values: wp.array(dtype=wp.vec3d),
                    angles: wp.array(dtype=wp.vec3d)) -> Rigid:
-    """The rigid motion of segment s from local time ta to te (in its parent's frame)."""
+    """The rigid motion of segment s from local time ta to te (its axes as the XML gives them)."""
     g = _identity()
     if _is_rotation(s.kind):
         g.R = _rot_axis(s.p1, s.p2, _theta(s, te, times, angles) - _theta(s, ta, times, angles))
@@ -607,7 +610,7 @@ class Twist:
 @wp.func
 def _seg_velocity(s: MotionSeg, tau: wp.float64, times: wp.array(dtype=wp.float64),
                   values: wp.array(dtype=wp.vec3d), angles: wp.array(dtype=wp.vec3d)) -> Twist:
-    """Velocity field of segment s at local time tau (in its parent's frame)."""
+    """Velocity field of segment s at local time tau (its axes as the XML gives them)."""
     g = Twist()
     g.w = wp.vec3d(wp.float64(0.0), wp.float64(0.0), wp.float64(0.0))
     g.v0 = g.w
@@ -632,56 +635,73 @@ def _seg_velocity(s: MotionSeg, tau: wp.float64, times: wp.array(dtype=wp.float6
     return g
 
 
+@wp.func
+def _world_frame(kind: int) -> bool:
+    """Translations (mvrect*, mvrectsinu, mvrectfile) of a nested object are made along the
+    world axes; everything else turns about axes, points and centres carried by the parent."""
+    return kind == 1 or kind == 2 or kind == 5 or kind == 10
+
+
+@wp.func
+def _carried(a: Rigid, g: Rigid) -> Rigid:
+    """g with its geometry carried by a: a g a^-1."""
+    c = Rigid()
+    c.R = a.R * g.R * wp.transpose(a.R)
+    c.T = a.R * g.T + a.T - c.R * a.T
+    return c
+
+
 @wp.kernel
 def motion_objects(segs: wp.array(dtype=MotionSeg), obj_first: wp.array(dtype=wp.int32),
                    obj_count: wp.array(dtype=wp.int32), parent: wp.array(dtype=wp.int32),
                    nobj: int, tctl: wp.array(dtype=wp.float64), ictl: wp.array(dtype=wp.int32),
                    times: wp.array(dtype=wp.float64), values: wp.array(dtype=wp.vec3d),
-                   angles: wp.array(dtype=wp.vec3d), own: wp.array(dtype=Rigid),
-                   world: wp.array(dtype=Rigid), step: wp.array(dtype=Rigid),
-                   twist: wp.array(dtype=Twist)):
-    """One thread: per object (parents first) O <- increment(t, t+dt) O, W = W_parent O, the
-    particles' step W(t+dt) W(t)^-1 and the world velocity field at t + dt."""
+                   angles: wp.array(dtype=wp.vec3d), world: wp.array(dtype=Rigid),
+                   step: wp.array(dtype=Rigid), twist: wp.array(dtype=Twist)):
+    """One thread, objects parents first: the step over [t, t+dt] = the parent's step, then
+    the object's own increments (their axes carried by the parent's transform at t + dt),
+    W <- step W, and the world velocity field at t + dt (the parent's plus the own one)."""
     if ictl[1] != 0:
         return
     t = tctl[0]
     tb = t + tctl[1]
     for o in range(nobj):
-        inc = _identity()
+        p = parent[o]
+        a = _identity()
+        st = _identity()
         tw = Twist()
         tw.w = wp.vec3d(wp.float64(0.0), wp.float64(0.0), wp.float64(0.0))
         tw.v0 = tw.w
+        if p >= 0:
+            a = world[p]
+            st = step[p]
+            tw = twist[p]
         for k in range(obj_first[o], obj_first[o] + obj_count[o]):
             s = segs[k]
             ta = wp.max(t, s.t0)
             te = wp.min(tb, s.t1)
+            g = _identity()
+            moved = False
             if s.flash > wp.float64(0.0):
                 if t <= s.t0 and s.t0 < tb:
-                    inc = _then(inc, _seg_increment(s, wp.float64(0.0), s.flash, times, values,
-                                                    angles))
+                    g = _seg_increment(s, wp.float64(0.0), s.flash, times, values, angles)
+                    moved = True
             elif te > ta:
-                inc = _then(inc, _seg_increment(s, ta - s.t0, te - s.t0, times, values, angles))
+                g = _seg_increment(s, ta - s.t0, te - s.t0, times, values, angles)
+                moved = True
+            if moved:
+                if p >= 0 and not _world_frame(s.kind):
+                    g = _carried(a, g)
+                st = _then(st, g)
             if tb >= s.t0 and tb < s.t1:
                 sv = _seg_velocity(s, tb - s.t0, times, values, angles)
+                if p >= 0 and not _world_frame(s.kind):
+                    w = a.R * sv.w
+                    sv.v0 = a.R * sv.v0 - wp.cross(w, a.T)
+                    sv.w = w
                 tw.w = tw.w + sv.w
                 tw.v0 = tw.v0 + sv.v0
-        w_old = world[o]
-        o_new = _then(own[o], inc)
-        own[o] = o_new
-        w_new = o_new
-        p = parent[o]
-        if p >= 0:
-            wp_ = world[p]
-            w_new = _then(o_new, wp_)
-            pw = wp_.R * tw.w
-            ptw = twist[p]
-            tw.v0 = wp_.R * tw.v0 - wp.cross(pw, wp_.T) + ptw.v0
-            tw.w = pw + ptw.w
-        world[o] = w_new
-        st = _identity()
-        if tb > t:      # dt = 0 (the velocities at the start, a restart): exactly no step
-            st.R = w_new.R * wp.transpose(w_old.R)
-            st.T = w_new.T - st.R * w_old.T
+        world[o] = _then(world[o], st)
         step[o] = st
         twist[o] = tw
 
@@ -708,7 +728,7 @@ def apply_motion(step: wp.array(dtype=Rigid), twist: wp.array(dtype=Twist),
     vel[i] = wp.vec3(wp.cross(tw.w, p) + tw.v0)
 
 
-STATE_KEYS = ("own", "world")
+STATE_KEYS = ("world",)
 
 
 class Motion:
@@ -743,7 +763,6 @@ class Motion:
         ident = Rigid()
         ident.R = wp.mat33d(np.eye(3))
         ident.T = wp.vec3d(0.0, 0.0, 0.0)
-        self.own = wp.array([ident] * n, dtype=Rigid, device=dev)
         self.world = wp.array([ident] * n, dtype=Rigid, device=dev)
         self.step = wp.array([ident] * n, dtype=Rigid, device=dev)
         self.twist = wp.zeros(n, dtype=Twist, device=dev)
@@ -751,8 +770,8 @@ class Motion:
     def launch(self, capacity, tctl, ictl, pos, vel, ptype, mk):
         wp.launch(motion_objects, dim=1,
                   inputs=[self.segs, self.first, self.count, self.parent, self.table.nobj,
-                          tctl, ictl, self.times, self.values, self.angles, self.own,
-                          self.world, self.step, self.twist], device=self.device)
+                          tctl, ictl, self.times, self.values, self.angles, self.world,
+                          self.step, self.twist], device=self.device)
         wp.launch(apply_motion, dim=capacity,
                   inputs=[self.step, self.twist, self.mk_to_obj, ictl, pos, vel, ptype, mk],
                   device=self.device)

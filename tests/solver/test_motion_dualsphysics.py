@@ -100,3 +100,25 @@ def test_sphsolver_blocks_follow_the_closed_forms(tmp_path):
                          for k, p in enumerate(p0)])
         np.testing.assert_allclose(pos, want, rtol=0, atol=2e-9, err_msg=f"t {at['time']}")
     assert np.abs(pos - p0).max() > 0.05
+
+
+def test_nested_object_matches_dualsphysics(tmp_path):
+    """An <objreal> inside a turning <obj>: its translation along the world x axis, then its
+    turn about its own axis carried by the parent, as DualSPHysics 5.4 makes them (the result
+    depends on the steps; both codes take the same ones here): positions within 1e-6 m."""
+    out = tmp_path / "out"
+    assert gencase_main([os.path.join(DATA, "Nested_Def.xml"), str(out), "--quiet"]) == 0
+    assert sphsolver_main([str(out), "--device", "cpu", "--quiet", "--tout", "0.05"]) == 0
+    ref = np.genfromtxt(os.path.join(DATA, "dualsphysics_nested_positions.csv"), delimiter=",",
+                        skip_header=1)
+    times = np.unique(ref[:, 0])
+    parts = list_parts(out)
+    assert len(parts) == len(times) == 9
+    for path, t in zip(parts, times):
+        a, at = read_part(path)
+        assert abs(at["time"] - t) < 1e-6
+        pos = a["pos"][np.argsort(a["idp"])]
+        rows = ref[ref[:, 0] == t]
+        np.testing.assert_allclose(pos[rows[:, 1].astype(int)], rows[:, 2:], rtol=0, atol=1e-6,
+                                   err_msg=f"t {t}")
+    assert np.abs(pos[144] - ref[ref[:, 0] == 0][0, 2:]).max() > 0.03      # it moved

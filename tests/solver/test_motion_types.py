@@ -112,7 +112,7 @@ def motion_block():
                          X("intrinsic", value="false"), X("axes", value="XYZ")],
           id=1, duration=10, **deg)], ref=ref) for ref, mc in ((5, "true"), (6, "false"))]
     nested = X("obj", [
-        X("begin", mov=1, start=0.0),
+        X("begin", mov=1, start=0.2),
         X("mvrot", [X("vel", ang=90)] + axis((0.0, 0.0, 0.0), (0.0, 0.0, 1.0)), id=1,
           duration=10, **deg),
         X("objreal", [
@@ -168,10 +168,12 @@ def expected(T):
         return f
 
     def nested(p):
+        # the child's translation (world axes) ends before the parent starts; from 0.2 s it
+        # turns about its axis carried by the turning parent: x = A(t) O(t) x0
         own = p + np.array([0.3, 0, 0]) * min(max(T - 0.05, 0.0), 0.1)
         if T > 0.15:
             own = about(own, A1, turn(A1, A2, -300 * D2R * (T - 0.15)))
-        return own @ turn((0, 0, 0), (0, 0, 1), 90 * D2R * T).T
+        return own @ turn((0, 0, 0), (0, 0, 1), 90 * D2R * max(T - 0.2, 0.0)).T
 
     return {1: cir, 2: rectfile, 3: rotfile, 4: adv, 5: path(True), 6: path(False), 7: nested}
 
