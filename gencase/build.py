@@ -18,9 +18,9 @@ from sphsolver import params as sph_params
 from sphsolver.errors import InputError, closest_name
 from sphsolver.io import CaseData, MkBlock, XmlNode
 
-from .commands import Interpreter
+from .commands import Interpreter, int_list, missing_attribute, warn_unused_attributes
 from .expr import Variables, format_number
-from .grid import Canvas
+from .grid import FREE_COVERED, Canvas
 
 TYPE_FIXED, TYPE_MOVING, TYPE_FLOATING, TYPE_FLUID = 0, 1, 2, 3
 
@@ -36,14 +36,17 @@ EXECUTION_CHILDREN = {"parameters", "special", "constants", "particles", "userva
 
 
 class Case:
-    def __init__(self, root: XmlNode, file: str, dp_override=None, allow_no_fluid=False):
-        self.allow_no_fluid = allow_no_fluid
+    def __init__(self, root: XmlNode, file: str, dp_override=None):
         self.root = root
         self.file = file
         self.casedir = os.path.dirname(os.path.abspath(file))
         self.dp_override = dp_override
         self.vars = Variables()
-        self.messages = []
+        self.warnings = []     # "file:line: what" for what is accepted but not used
+
+    def warn(self, message):
+        if message not in self.warnings:
+            self.warnings.append(message)
 
     def err(self, node, what, valid=None):
         return InputError(what, file=self.file, line=node.line if node is not None else None,
@@ -107,7 +110,8 @@ class Case:
             # predefinition: variable commands only, before <definition>
             interp_pre = Interpreter(None, self.vars, self.file,
                                      {"fluidcount": 9, "boundcount": 241},
-                                     {"bound": 1, "fluid": 1}, {}, self.casedir)
+                                     {"bound": 1, "fluid": 1}, {}, self.casedir,
+                                     warn=self.warn)
             for c in pre.children:
                 if c.tag not in ("newvar", "newvarcte", "setvar", "newvarstr",
                                  "newvarstrcte", "delvar", "printf"):
@@ -133,16 +137,14 @@ class Case:
         self.canvas = Canvas(self.lattice_origin, self.pmax, self.dp, self.dim)
         mkconfig = casedef.find("mkconfig")
         if mkconfig is not None:
-            for k in mkconfig.attrib:
-                if k not in ("boundcount", "fluidcount", "comment") and not k.startswith("_"):
-                    raise self.err(mkconfig, f"unknown attribute '{k}' of <mkconfig>",
-                                   closest_name(k, ["boundcount", "fluidcount"]))
+            warn_unused_attributes(self.file, mkconfig, {"boundcount", "fluidcount",
+                                                          "comment"}, self.warn)
         self.fluidcount = int(self.val(mkconfig, "fluidcount", 9) or 9)
         self.boundcount = int(self.val(mkconfig, "boundcount", 241) or 241)
         self.interp = Interpreter(self.canvas, self.vars, self.file,
                                   {"fluidcount": self.fluidcount,
                                    "boundcount": self.boundcount},
-                                  self.lattice, lists, self.casedir)
+                                  self.lattice, lists, self.casedir, warn=self.warn)
         def has_shapeout(n):
             return n.tag == "shapeout" or any(has_shapeout(c) for c in n.children)
         self.interp.keep_shapes = has_shapeout(commands)
@@ -161,10 +163,14 @@ class Case:
         allowed = {"lattice": {"bound", "fluid"}, "gravity": {"x", "y", "z"}}
         for c in cd.children:
             ok = allowed.get(c.tag, {"value", "auto"}) | {"comment", "units_comment"}
-            for k in c.attrib:
-                if k not in ok and not k.startswith("_") and k.rstrip("0123456789") not in ok:
-                    raise self.err(c, f"unknown attribute '{k}' of <{c.tag}>",
-                                   closest_name(k, ok))
+            warn_unused_attributes(self.file, c, ok, self.warn)
+            # GenCase reads these attributes without a default (hswl and speedsystem
+            # need a value even with auto="true"); <rhopgradient> (v5.4) it does not read
+            needed = ("x", "y", "z") if c.tag == "gravity" else () \
+                if c.tag in ("lattice", "rhopgradient") else ("value",)
+            for k in needed:
+                if k not in c.attrib:
+                    raise missing_attribute(self.file, c, k)
         g = cd.find("gravity")
         self.gravity = np.array([self.val(g, k, 0.0) for k in "xyz"]) if g is not None \
             else np.array([0.0, 0.0, -9.81])
@@ -212,9 +218,8 @@ class Case:
         pts = {}
         for tag in ("pointmin", "pointmax"):
             n = self.need(d, tag)
-            for k in n.attrib:
-                if k not in ("x", "y", "z", "comment", "units_comment") and not k.startswith("_"):
-                    raise self.err(n, f"unknown attribute '{k}' of <{tag}>", "x, y, z")
+            warn_unused_attributes(self.file, n, {"x", "y", "z", "comment", "units_comment"},
+                                   self.warn)
             pts[tag] = np.array([self.val(n, k, 0.0) for k in "xyz"])
         self.pmin, self.pmax = pts["pointmin"], pts["pointmax"]
         self.lattice_origin = self.pmin.copy()
@@ -264,11 +269,13 @@ class Case:
                 if f.tag != "floating":
                     raise self.err(f, f"unknown element <{f.tag}> in <floatings>",
                                    "did you mean 'floating'?")
-                mk = self.val(f, "mkbound")
-                if mk is None:
-                    raise self.err(f, "<floating> has no mkbound", 'mkbound="N"')
-                # mkbound may be a range "10-12"
-                self.floating_mkbound[int(mk)] = f
+                if "mkbound" not in f.attrib:
+                    raise missing_attribute(self.file, f, "mkbound")
+                # a list or range ("51-68", "3,5") makes one body per mk, each with the
+                # properties given (GenCase: one <floating> block per mk in its output)
+                text = self.vars.substitute(f.attrib["mkbound"], self.file, f.line)
+                for mk in int_list(text, self.file, f, "mkbound"):
+                    self.floating_mkbound[mk] = f
 
     # ------------------------------------------------------------------ particles
     def code_type(self, code):
@@ -292,7 +299,7 @@ class Case:
         shape = codes.shape
         flat = codes.ravel()
         counts = np.bincount(flat, minlength=1)
-        present = [int(c) for c in np.flatnonzero(counts) if c > 0]
+        present = [int(c) for c in np.flatnonzero(counts) if 0 < c < FREE_COVERED]
         free = {}
         for pts, code in self.interp.free_points:
             if len(pts):
@@ -432,10 +439,11 @@ class Case:
         ex = self.root.find("execution")
         sp = ex.find("special") if ex is not None else None
         has_inout = sp is not None and sp.find("inout") is not None
-        if not self.depth.size and not self.allow_no_fluid and not has_inout:
-            raise InputError("the case produces no fluid particle", file=self.file,
-                             valid="draw fluid with <setmkfluid> and a shape or a fill "
-                             "inside the <definition> domain")
+        if not self.depth.size and not has_inout:
+            # GenCase builds such a case (floating bodies or walls only) with a warning
+            self.warn(f"{self.file}: the case produces no fluid particle (GenCase builds it "
+                      "too; draw fluid with <setmkfluid> and a shape or a fill inside the "
+                      "<definition> domain to simulate a flow)")
 
 
     def _column_depth(self, g, col_idx, flat):
@@ -610,88 +618,101 @@ class Case:
         if not self.flag(ini, "active", True):
             self.initialize_nodes.update(id(c) for c in ini.children)   # switched off
             return
-        f32 = np.float32
         for fv in ini.children:
             if fv.tag != "fluidvelocity":
                 continue
             self.initialize_nodes.add(id(fv))
             if not self.flag(fv, "active", True):
                 continue
-            for c in fv.children:
-                if c.tag not in ("onlypos", "direction", "velocity", "velocity2", "velocity3"):
-                    raise self.err(c, f"unknown element <{c.tag}> in <fluidvelocity>",
-                                   closest_name(c.tag, ["onlypos", "direction", "velocity",
-                                                        "velocity2", "velocity3"]))
-            dn = fv.find("direction")
-            if dn is None:
-                raise self.err(fv, "<fluidvelocity> has no <direction>",
-                               '<direction x="1" y="0" z="0" />')
-            d = np.array([self.val(dn, k, 0.0) for k in "xyz"], dtype=f32)
-            nd = f32(np.sqrt(np.sum(d * d, dtype=f32)))
-            d = (d / nd).astype(f32) if nd > 0 else d
-            prof = [t for t in ("velocity", "velocity2", "velocity3") if fv.find(t) is not None]
-            if len(prof) > 1:
-                raise self.err(fv, "several definitions for velocity in <fluidvelocity>",
-                               "one of <velocity>, <velocity2>, <velocity3>")
-            if not prof:
-                raise self.err(fv, "<fluidvelocity> has no <velocity>",
-                               '<velocity v="2" />, <velocity2 v v2 z z2 /> or '
-                               '<velocity3 v v2 v3 z z2 z3 />')
-            pn = fv.find(prof[0])
+            self.fluid_velocity(fv)
 
-            def need(k):
-                v = self.val(pn, k)
-                if v is None:
-                    raise self.err(pn, f"<{pn.tag}> has no {k}",
-                                   {"velocity": "v", "velocity2": "v, v2, z, z2",
-                                    "velocity3": "v, v2, v3, z, z2, z3"}[pn.tag])
-                return f32(v)
-            mkset = self.mk_filter(fv, self.vars.substitute(fv.get("mkfluid", ""), self.file,
-                                                            fv.line))
-            sel = self.type == TYPE_FLUID
-            if mkset is not None:
-                sel &= np.isin(self.mk.astype(np.int64) - 1, sorted(mkset))
-            op = fv.find("onlypos")
-            if op is not None and self.flag(op, "active", True):
-                for tag, cmp, dflt in (("posmin", np.greater_equal, -np.inf),
-                                       ("posmax", np.less_equal, np.inf)):
-                    pn2 = op.find(tag)
-                    if pn2 is not None:
-                        lim = np.array([self.val(pn2, k, dflt) for k in "xyz"])
-                        sel &= np.all(cmp(self.pos, lim), axis=1)
-            z = self.pos[sel, 2].astype(f32)
-            rec = {"mkfluid": fv.get("mkfluid", ""), "direction": d.tolist(),
-                   "line": fv.line}
-            if pn.tag == "velocity":
-                v = need("v")
-                mag = np.full(z.shape, v, dtype=f32)
-                rec.update(profile="uniform", v=float(v))
-            elif pn.tag == "velocity2":
-                v1, v2, z1, z2 = need("v"), need("v2"), need("z"), need("z2")
-                if z2 == z1:
-                    raise self.err(pn, "<velocity2> with z2 equal to z",
-                                   "two different heights z and z2")
-                m2 = f32((v2 - v1) / (z2 - z1))
-                b2 = f32(v1 - m2 * z1)
-                mag = (m2 * z + b2).astype(f32)
-                rec.update(profile="linear", v=[float(v1), float(v2)], z=[float(z1), float(z2)],
-                           m=float(m2), b=float(b2))
-            else:
-                vv = [need(k) for k in ("v", "v2", "v3")]
-                zz = [need(k) for k in ("z", "z2", "z3")]
-                M = np.array([[zi * zi, zi, 1.0] for zi in zz], dtype=np.float64)
-                if abs(np.linalg.det(M)) < 1e-300 or len({float(x) for x in zz}) < 3:
-                    raise self.err(pn, "<velocity3> needs three different heights",
-                                   "z, z2 and z3 all different")
-                inv = np.linalg.inv(M).astype(f32)
-                a3, b3, c3 = (f32(inv[i, 0] * vv[0] + inv[i, 1] * vv[1] + inv[i, 2] * vv[2])
-                              for i in range(3))
-                mag = (a3 * z * z + b3 * z + c3).astype(f32)
-                rec.update(profile="parabolic", v=[float(x) for x in vv],
-                           z=[float(x) for x in zz], a=float(a3), b=float(b3), c=float(c3))
-            self.vel[sel] = (mag[:, None] * d[None, :]).astype(f32)
-            rec["count"] = int(sel.sum())
-            self.initialize_applied.append(rec)
+    def fluid_velocity(self, fv):
+        """One active <fluidvelocity> of special_initialize applied to self.vel."""
+        f32 = np.float32
+        for c in fv.children:
+            if c.tag not in ("onlypos", "direction", "velocity", "velocity2", "velocity3"):
+                raise self.err(c, f"unknown element <{c.tag}> in <fluidvelocity>",
+                               closest_name(c.tag, ["onlypos", "direction", "velocity",
+                                                    "velocity2", "velocity3"]))
+        dn = fv.find("direction")
+        if dn is None:
+            raise self.err(fv, "<fluidvelocity> has no <direction>",
+                           '<direction x="1" y="0" z="0" />')
+        d = np.array([self.val(dn, k, 0.0) for k in "xyz"], dtype=f32)
+        nd = f32(np.sqrt(np.sum(d * d, dtype=f32)))
+        d = (d / nd).astype(f32) if nd > 0 else d
+        prof = [t for t in ("velocity", "velocity2", "velocity3") if fv.find(t) is not None]
+        if len(prof) > 1:
+            raise self.err(fv, "several definitions for velocity in <fluidvelocity>",
+                           "one of <velocity>, <velocity2>, <velocity3>")
+        if not prof:
+            raise self.err(fv, "<fluidvelocity> has no <velocity>",
+                           '<velocity v="2" />, <velocity2 v v2 z z2 /> or '
+                           '<velocity3 v v2 v3 z z2 z3 />')
+        sel = self.fluid_velocity_selection(fv)
+        z = self.pos[sel, 2].astype(f32)
+        rec = {"mkfluid": fv.get("mkfluid", ""), "direction": d.tolist(),
+               "line": fv.line}
+        mag = self.velocity_profile(fv.find(prof[0]), z, rec)
+        self.vel[sel] = (mag[:, None] * d[None, :]).astype(f32)
+        rec["count"] = int(sel.sum())
+        self.initialize_applied.append(rec)
+
+    def fluid_velocity_selection(self, fv):
+        """The fluid particles of a <fluidvelocity>: its mkfluid filter and <onlypos> box."""
+        mkset = self.mk_filter(fv, self.vars.substitute(fv.get("mkfluid", ""), self.file,
+                                                        fv.line))
+        sel = self.type == TYPE_FLUID
+        if mkset is not None:
+            sel &= np.isin(self.mk.astype(np.int64) - 1, sorted(mkset))
+        op = fv.find("onlypos")
+        if op is not None and self.flag(op, "active", True):
+            for tag, cmp, dflt in (("posmin", np.greater_equal, -np.inf),
+                                   ("posmax", np.less_equal, np.inf)):
+                pn2 = op.find(tag)
+                if pn2 is not None:
+                    lim = np.array([self.val(pn2, k, dflt) for k in "xyz"])
+                    sel &= np.all(cmp(self.pos, lim), axis=1)
+        return sel
+
+    def velocity_profile(self, pn, z, rec):
+        """The speed (float32) at heights ``z`` of a <velocity>, <velocity2> or <velocity3>
+        node ``pn``; its coefficients go into ``rec``."""
+        f32 = np.float32
+
+        def need(k):
+            v = self.val(pn, k)
+            if v is None:
+                raise self.err(pn, f"<{pn.tag}> has no {k}",
+                               {"velocity": "v", "velocity2": "v, v2, z, z2",
+                                "velocity3": "v, v2, v3, z, z2, z3"}[pn.tag])
+            return f32(v)
+        if pn.tag == "velocity":
+            v = need("v")
+            rec.update(profile="uniform", v=float(v))
+            return np.full(z.shape, v, dtype=f32)
+        if pn.tag == "velocity2":
+            v1, v2, z1, z2 = need("v"), need("v2"), need("z"), need("z2")
+            if z2 == z1:
+                raise self.err(pn, "<velocity2> with z2 equal to z",
+                               "two different heights z and z2")
+            m2 = f32((v2 - v1) / (z2 - z1))
+            b2 = f32(v1 - m2 * z1)
+            rec.update(profile="linear", v=[float(v1), float(v2)], z=[float(z1), float(z2)],
+                       m=float(m2), b=float(b2))
+            return (m2 * z + b2).astype(f32)
+        vv = [need(k) for k in ("v", "v2", "v3")]
+        zz = [need(k) for k in ("z", "z2", "z3")]
+        M = np.array([[zi * zi, zi, 1.0] for zi in zz], dtype=np.float64)
+        if abs(np.linalg.det(M)) < 1e-300 or len({float(x) for x in zz}) < 3:
+            raise self.err(pn, "<velocity3> needs three different heights",
+                           "z, z2 and z3 all different")
+        inv = np.linalg.inv(M).astype(f32)
+        a3, b3, c3 = (f32(inv[i, 0] * vv[0] + inv[i, 1] * vv[1] + inv[i, 2] * vv[2])
+                      for i in range(3))
+        rec.update(profile="parabolic", v=[float(x) for x in vv],
+                   z=[float(x) for x in zz], a=float(a3), b=float(b3), c=float(c3))
+        return (a3 * z * z + b3 * z + c3).astype(f32)
 
     def density_depth(self, v):
         """<densitydepth mkfluid=k>: hydrostatic density below a given still-water level
@@ -756,6 +777,7 @@ class Case:
             node = XmlNode(tag="floating", attrib=dict(f.attrib), children=f.children,
                            text=f.text, line=f.line)
             node.attrib.update({
+                "mkbound": str(mkb),
                 "computed_massbody": format_number(mass),
                 "computed_masspart": format_number(mp),
                 "computed_count": str(n),
@@ -791,7 +813,15 @@ class Case:
                     lines[key] = p.line
         self.given_parameters = dict(given)
         self.parameter_lines = dict(lines)
-        return sph_params.resolve(given, self.file, lines), sim
+        # GenCase copies every execution parameter into the case: a key the registry does
+        # not know is copied as written, and the solver decides whether it can run it
+        unknown = {k: v for k, v in given.items() if k not in sph_params.PARAMETERS}
+        for k in unknown:
+            self.warn(f"{self.file}:{lines[k]}: parameter key '{k}' is not known to FlumeSPH "
+                      f"({closest_name(k, sph_params.PARAMETERS)}); copied into the case as "
+                      "given, the solver refuses a case with a parameter it cannot honour")
+        known = {k: v for k, v in given.items() if k not in unknown}
+        return {**sph_params.resolve(known, self.file, lines), **unknown}, sim
 
     PERIODIC_INC = ("XPeriodicIncY", "XPeriodicIncZ", "YPeriodicIncX", "YPeriodicIncZ",
                     "ZPeriodicIncX", "ZPeriodicIncY")
@@ -892,9 +922,8 @@ class Case:
         fl = casedef.find("floatings")
         if fl is not None:
             t = self.resolve_tree(fl)
-            t.children = [self.resolve_tree(self.floating_nodes[int(self.val(f, "mkbound"))][0])
-                          if int(self.val(f, "mkbound")) in self.floating_nodes else f
-                          for f in fl.children]
+            t.children = [self.resolve_tree(self.floating_nodes[mk][0])
+                          for mk in sorted(self.floating_nodes)]
             blocks["floatings"] = t
         particles = {"pos": self.pos, "vel": self.vel, "rho": self.rho, "idp": self.idp,
                      "mk": self.mk, "type": self.type}

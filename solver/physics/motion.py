@@ -161,56 +161,6 @@ def _rot_np(p, p1, p2, th):
     return p1 + r * math.cos(th) + np.cross(u, r) * math.sin(th) + u * (u @ r) * (1 - math.cos(th))
 
 
-class _Tables:
-    """The rows of every file movement, appended as the chains are unrolled."""
-
-    def __init__(self, folder):
-        self.folder = folder
-        self.times, self.values, self.angles = [], [], []
-        self.n = 0
-        self.cache = {}
-
-    def add(self, m, kind, ang):
-        """Rows [r0, r1) and the field mask of movement ``m`` (read once per movement)."""
-        key = id(m)
-        if key in self.cache:
-            return self.cache[key]
-        fnode = m.find("file")
-        if fnode is None or fnode.get("name") is None:
-            raise InputError(f"<{m.tag}> has no <file name=...>", line=m.line,
-                             valid='<file name="motion.csv" .../>')
-        path = mf.resolve(fnode.get("name"), self.folder, fnode.line)
-        if kind == K_ROTFILE:
-            cols, tcol, lin, angc = 2, 0, (-1, -1, -1), (1, -1, -1)
-        else:
-            try:
-                cols = int(float(fnode.get("fields")))
-            except (TypeError, ValueError):
-                raise InputError(f"<{m.tag}><file fields='{fnode.get('fields')}'> is not a "
-                                 "number of columns", line=fnode.line, valid='fields="4"') from None
-            tcol = mf.field_index(fnode, "fieldtime", cols, path)
-            if tcol < 0:
-                raise InputError(f"<{m.tag}><file> has no fieldtime", line=fnode.line,
-                                 valid='fieldtime="0"')
-            lin = tuple(mf.field_index(fnode, f"field{a}", cols, path) for a in "xyz") \
-                if kind in (K_RECTFILE, K_PATHFILE) else (-1, -1, -1)
-            angc = tuple(mf.field_index(fnode, f"fieldang{k}", cols, path) for k in (1, 2, 3)) \
-                if kind in (K_ROTADVFILE, K_PATHFILE) else (-1, -1, -1)
-        table = mf.read_table(path, cols)
-        t = table[:, tcol]
-        mf.check_times(t, path)
-        pick = lambda idx, scale: np.stack([table[:, c] * scale if c >= 0 else np.zeros(len(t))
-                                            for c in idx], axis=1)
-        self.times.append(t)
-        self.values.append(pick(lin, 1.0))
-        self.angles.append(pick(angc, ang))
-        r0, r1 = self.n, self.n + len(t)
-        self.n = r1
-        mask = np.array([1.0 if c >= 0 else 0.0 for c in lin])
-        self.cache[key] = (r0, r1, mask, path)
-        return self.cache[key]
-
-
 def _blank_seg(oid, kind, t0, t1):
     s = MotionSeg()
     s.obj, s.kind, s.t0, s.t1 = oid, kind, t0, t1
@@ -298,7 +248,7 @@ def _segment(m, kind, oid, t, t1, tau, chain, refs, tables):
             if math.isfinite(t1):
                 refs[key] = _rot_np(r, p1, p2, _angular_total(kind, s, tau))
     elif kind in (K_RECTFILE, K_ROTFILE, K_ROTADVFILE, K_PATHFILE):
-        r0, r1, mask, _path = tables.add(m, kind, ang)
+        r0, r1, mask = tables.add(m, ang)
         s.r0, s.r1, s.v = r0, r1, wp.vec3d(*mask)
         if kind == K_ROTFILE:
             p1, p2 = _vec(m, "axisp1"), _vec(m, "axisp2", (0.0, 0.0, 1.0))
@@ -372,7 +322,7 @@ def parse_motion(node, mk_blocks, tmax: float, folder: str = "") -> MotionTable:
     table = MotionTable([], mk_to_obj, 0)
     if node is None:
         return table
-    tables = _Tables(folder)
+    tables = mf.FileTables(folder)
     seen_refs = {}
 
     def walk(obj, parent):
@@ -418,7 +368,7 @@ def parse_motion(node, mk_blocks, tmax: float, folder: str = "") -> MotionTable:
                 mk_to_obj[b.mk] = oid
         for m in moves.values():      # every file is read, reached within TimeMax or not
             if KINDS[m.tag] in (K_RECTFILE, K_ROTFILE, K_ROTADVFILE, K_PATHFILE):
-                tables.add(m, KINDS[m.tag], _angle_unit(m))
+                tables.add(m, _angle_unit(m))
         refs = {}
         begins = obj.findall("begin") or [None]
         for b in begins:
@@ -455,6 +405,12 @@ def _rot_axis(p1: wp.vec3d, p2: wp.vec3d, th: wp.float64) -> wp.mat33d:
     k = wp.mat33d(wp.float64(0.0), -u[2], u[1], u[2], wp.float64(0.0), -u[0], -u[1], u[0],
                   wp.float64(0.0))
     return wp.identity(n=3, dtype=wp.float64) + k * s + (k * k) * (wp.float64(1.0) - c)
+
+
+@wp.func
+def _rotate(p: wp.vec3d, p1: wp.vec3d, p2: wp.vec3d, th: wp.float64) -> wp.vec3d:
+    """p turned by th [rad] right-handed about p1 -> p2 (the wave paddles' flap sense)."""
+    return p1 + _rot_axis(p1, p2, -th) * (p - p1)
 
 
 @wp.func

@@ -118,6 +118,57 @@ def field_index(node, key: str, fields: int, path_hint: str) -> int:
     return k
 
 
+class FileTables:
+    """The rows of every file movement, appended as the chains are unrolled."""
+
+    def __init__(self, folder):
+        self.folder = folder
+        self.times, self.values, self.angles = [], [], []
+        self.n = 0
+        self.cache = {}
+
+    def add(self, m, ang: float):
+        """Rows [r0, r1) and the field mask (1 where the file has the column) of movement
+        ``m`` (an ``mv*file`` node; angles scaled by ``ang`` to radians), read once."""
+        key = id(m)
+        if key in self.cache:
+            return self.cache[key]
+        fnode = m.find("file")
+        if fnode is None or fnode.get("name") is None:
+            raise InputError(f"<{m.tag}> has no <file name=...>", line=m.line,
+                             valid='<file name="motion.csv" .../>')
+        path = resolve(fnode.get("name"), self.folder, fnode.line)
+        if m.tag == "mvrotfile":
+            cols, tcol, lin, angc = 2, 0, (-1, -1, -1), (1, -1, -1)
+        else:
+            try:
+                cols = int(float(fnode.get("fields")))
+            except (TypeError, ValueError):
+                raise InputError(f"<{m.tag}><file fields='{fnode.get('fields')}'> is not a "
+                                 "number of columns", line=fnode.line, valid='fields="4"') from None
+            tcol = field_index(fnode, "fieldtime", cols, path)
+            if tcol < 0:
+                raise InputError(f"<{m.tag}><file> has no fieldtime", line=fnode.line,
+                                 valid='fieldtime="0"')
+            lin = tuple(field_index(fnode, f"field{a}", cols, path) for a in "xyz") \
+                if m.tag in ("mvrectfile", "mvpathfile") else (-1, -1, -1)
+            angc = tuple(field_index(fnode, f"fieldang{k}", cols, path) for k in (1, 2, 3)) \
+                if m.tag in ("mvrotadvfile", "mvpathfile") else (-1, -1, -1)
+        table = read_table(path, cols)
+        t = table[:, tcol]
+        check_times(t, path)
+        pick = lambda idx, scale: np.stack([table[:, c] * scale if c >= 0 else np.zeros(len(t))
+                                            for c in idx], axis=1)
+        self.times.append(t)
+        self.values.append(pick(lin, 1.0))
+        self.angles.append(pick(angc, ang))
+        r0, r1 = self.n, self.n + len(t)
+        self.n = r1
+        mask = np.array([1.0 if c >= 0 else 0.0 for c in lin])
+        self.cache[key] = (r0, r1, mask)
+        return self.cache[key]
+
+
 AXES = {"X": 0, "Y": 1, "Z": 2}
 
 
