@@ -24,7 +24,7 @@ def test_floatings_of_an_mk_range_reach_the_solver_as_gencase_bodies(tmp_path):
     assert gencase_main([os.path.join(probe, "case.xml"), str(tmp_path), "--name", "case",
                          "--quiet"]) == 0
     case = read_case(tmp_path / "case.h5")
-    bodies = parse_floatings(case, resolved_parameters(case, {}), 3, False)
+    bodies = parse_floatings(case, resolved_parameters(case, {}), 3)
     with open(os.path.join(probe, "expected.json")) as f:
         exp = [b for b in json.load(f)["blocks"] if b["type"] == "floating"]
     assert [b.mkbound for b in bodies] == [b["mkbound"] for b in exp] == [1, 2, 3, 4]
