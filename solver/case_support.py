@@ -11,7 +11,7 @@ from .errors import InputError, closest_name
 HANDLED_BLOCKS = {"motion", "inout", "periodic", "shifting", "simulationdomain", "floatings",
                   "wavepaddles", "damping", "gauges", "accinputs"}
 INFO_BLOCKS = {"initials": "applied by gencase to the initial particles",
-               "normals": "used only by mDBC"}
+               "normals": "computed by gencase into the case's normals (mDBC)"}
 UNSUPPORTED_BLOCKS = {"floating": "floating bodies (a <floating> outside <floatings>)",
                       "chrono": "Chrono coupling", "moordyn": "MoorDyn moorings",
                       "moordynplus": "MoorDyn moorings", "mphase": "multiphase flow",
@@ -49,9 +49,6 @@ def resolved_parameters(case, overrides: dict) -> dict:
 
 def check_supported(case, prm, notes: list):
     """Exit 2 (InputError) for what this solver does not do; notes for Run.out."""
-    if int(prm["Boundary"]) == 2:
-        raise InputError("Boundary=2 (mDBC) is not supported by this solver",
-                         valid="use Boundary=1 (DBC)")
     if int(prm["Shifting"]) == 4:
         raise InputError("Shifting=4 (advanced shifting) is not supported",
                          valid="Shifting 0, 1, 2 or 3")

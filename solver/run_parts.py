@@ -21,6 +21,7 @@ from .errors import InputError, RunFailure
 from .io import empty_excluded, part_index, part_name, read_part, write_part, write_xdmf
 from .io.case import open_checked
 from .io.part import PART_FORMAT
+from .simulation import RESTART_ARRAYS
 from .state import (I_DTMIN_ADJ, I_EXCL_MOV, I_EXCL_OUT, I_EXCL_POS, I_EXCL_RHO, I_HALT,
                     I_HALT_REASON, I_NLOG, I_NP, I_STEP, T_DT, T_T, T_TMAX)
 
@@ -40,7 +41,7 @@ def fastest_particle_line(snap: dict) -> str:
 def write_part_file(path, snap: dict, attrs: dict, excluded: dict, restart_ctl: dict):
     """A part (sphsolver.io.write_part) with its /restart group (exact-restart state)."""
     particles = {k: snap[k] for k in ("pos", "vel", "rho", "press", "idp", "mk", "type")}
-    restart_arrays = {k: snap[k] for k in ("vel_m1", "rho_m1", "tau") if k in snap}
+    restart_arrays = {k: snap[k] for k in RESTART_ARRAYS if k in snap}
     write_part(path, particles, attrs, excluded,
                extra_groups={"restart": (restart_arrays, restart_ctl)})
 
@@ -70,7 +71,7 @@ def restore_from_part(sim, path, case_name: str):
     if arrays["pos"].shape[0] > sim.capacity:      # inlets created particles
         sim._allocate(int(arrays["pos"].shape[0]))
     sim._upload({k: arrays[k] for k in ("pos", "vel", "rho", "idp", "mk", "type")},
-                {k: arrays[k] for k in ("vel_m1", "rho_m1", "tau") if k in arrays})
+                {k: arrays[k] for k in RESTART_ARRAYS if k in arrays})
     ictl = np.asarray(ratt["ictl"], np.int32)
     tctl = np.asarray(ratt["tctl"], np.float64)
     ictl[I_NP] = arrays["pos"].shape[0]

@@ -24,6 +24,8 @@ from .integrators import (dt_variable, finish_step, make_symplectic_cor, make_ve
 from .interaction import copy_tau, fold_fmax, make_interaction, pack_kernel
 from .io import TYPE_FLOATING, TYPE_FLUID
 from .neighbours import grid_box
+from .physics.boundary_mdbc import (case_normals_by_idp, check_mdbc, launch_correction,
+                                    launch_rotation, make_correction)
 from .physics.motion import Motion, parse_motion
 from .physics.wave_tank import wave_tank
 from .physics.periodic import periodic_axes, periodic_setup
@@ -32,6 +34,9 @@ from .state import (FAIL_NAMES, I_FAIL, I_FAIL_IDP, I_FAIL_WHAT, I_HALT, I_NEXT_
                     I_STEP, ICTL_SIZE, T_DT, T_DT_MAXS, T_DT_MINS, T_DTP, T_FAIL_VAL, T_FAIL_X,
                     T_NEXT_OUT, T_T, T_TMAX, TCTL_SIZE, Config, Consts, Derivatives, FMAX_SIZE,
                     FMAX_SLOTS, Integrator, alloc_particles)
+
+# per-particle state beyond the particle schema that a restart or a re-allocation carries
+RESTART_ARRAYS = ("vel_m1", "rho_m1", "tau", "normal")
 
 
 def _fast_math(device) -> bool:
@@ -78,6 +83,7 @@ class Simulation:
                                             case.folder)
             if tables is not None:
                 self.acc_input = accmod.AccelerationInput(tables, device)
+        self._set_mdbc()
         # wave paddles, damping zones, gauges (physics/wave_tank.py): None without them
         self.waves = wave_tank(self, prm)
         self._build_consts()
@@ -133,6 +139,20 @@ class Simulation:
             if not float(k[key]) > 0:
                 raise InputError(f"case constant {key} = {k[key]} must be > 0",
                                  valid="rewrite the case with gencase")
+
+    def _set_mdbc(self):
+        """mDBC (physics/boundary_mdbc.py): the normals checked, the correction kernel."""
+        self.mdbc = int(self.prm["Boundary"]) == 2
+        if not self.mdbc:
+            return
+        case = self.case
+        normal = check_mdbc(self.prm, case)
+        nb = int(np.sum(np.asarray(case.particles["type"]) < 2))
+        nn = int(np.sum(np.any(normal != 0, axis=1)))
+        self.notes.append(f"mDBC (SlipMode 1): {nn} of {nb} fixed/moving boundary particles "
+                          "have a normal (the others keep DBC)")
+        self.cfg.mdbc = True
+        self.mdbc_kernel = make_correction(self.cfg.kernel, self.dim, self.cfg.periodic)
 
     def _set_floating(self):
         """The floating bodies (physics/floating.py), imported only when the case has them."""
@@ -232,6 +252,7 @@ class Simulation:
             self.integ.pos0, self.integ.vel0, self.integ.rho0 = z(wp.vec3d), z(wp.vec3), z(float)
         else:
             self.integ.vel_m1, self.integ.rho_m1 = z(wp.vec3), z(float)
+        self.normal = z(wp.vec3) if self.mdbc else None
         if self.cfg.visco == 2:
             self.integ.tau, self.integ.tau_new = z(wp.spatial_vector), z(wp.spatial_vector)
         else:
@@ -276,6 +297,11 @@ class Simulation:
             put(self.integ.rho_m1, rs.get("rho_m1", parts["rho"]), np.float32)
         if self.cfg.visco == 2:
             put(self.integ.tau, rs.get("tau", np.zeros((n, 6))), np.float32, (6,))
+        if self.mdbc:
+            normal = rs.get("normal", parts.get("normal"))
+            if normal is None:      # particles from the inout hook: the case's normals by idp
+                normal = case_normals_by_idp(self.case, parts["idp"])
+            put(self.normal, normal, np.float32, (3,))
         ictl = np.zeros(ICTL_SIZE, np.int32)
         tctl = np.zeros(TCTL_SIZE, np.float64)
         ictl[I_NP] = n
@@ -307,9 +333,11 @@ class Simulation:
             self._motion()
             self.tctl.assign(saved)
         if self.has_inout:
-            from .physics import inout
-            self.inout = inout.setup(self)
+            from .physics import inout_hook
+            self.inout = inout_hook.setup(self)
         self.divide()
+        if self.inout is not None:
+            self.inout.initial_values(self, self.grid)
         self.check_failure()
 
     def grow(self, capacity: int):
@@ -323,7 +351,7 @@ class Simulation:
         zone = self.p.zone[:n].numpy() if self.p.zone is not None else None
         excl = self.p.excl[:n].numpy().copy()
         self._allocate(capacity)
-        restart = {k: snap[k] for k in ("vel_m1", "rho_m1", "tau") if k in snap}
+        restart = {k: snap[k] for k in RESTART_ARRAYS if k in snap}
         self._upload(snap, restart)
         self.ictl.assign(ictl)
         self.tctl.assign(tctl)
@@ -343,7 +371,7 @@ class Simulation:
         ictl, tctl = self.control()
         if n > self.capacity:
             self._allocate(n)
-        self._upload(parts, {k: parts[k] for k in ("vel_m1", "rho_m1", "tau") if k in parts})
+        self._upload(parts, {k: parts[k] for k in RESTART_ARRAYS if k in parts})
         ictl[I_NP] = n
         ictl[I_NEXT_IDP] = max(int(ictl[I_NEXT_IDP]), int(np.max(parts["idp"])) + 1 if n else 0)
         self.set_control(ictl, tctl)
@@ -361,6 +389,8 @@ class Simulation:
             extra += [self.integ.vel_m1, self.integ.rho_m1]
         if self.cfg.visco == 2:
             extra.append(self.integ.tau)
+        if self.mdbc:
+            extra.append(self.normal)
         return extra
 
     def divide(self):
@@ -376,9 +406,13 @@ class Simulation:
         self.grid = self.divider.divide(self.consts, self.ictl, self.tctl, self.p,
                                         self.division_arrays(True))
 
-    def _interaction(self):
+    def _interaction(self, mdbc_correct: bool = True):
+        """Pack, (mDBC correction of the boundary densities unless ``mdbc_correct`` is
+        False: the Symplectic corrector), interaction, dt maxima."""
         dev = self.device
         cap = self.capacity
+        if self.mdbc and mdbc_correct:
+            launch_correction(self)
         wp.launch(pack_kernel, dim=cap, inputs=[self.consts, self.grid, self.ictl, self.p.pos,
                                                 self.p.vel, self.p.rho, self.p.type, self.posc,
                                                 self.velrho, self.d.press],
@@ -405,6 +439,8 @@ class Simulation:
         if self.motion is not None:
             self.motion.launch(self.capacity, self.tctl, self.ictl, self.p.pos, self.p.vel,
                                self.p.type, self.p.mk)
+            if self.mdbc:
+                launch_rotation(self)
         if self.waves is not None:
             self.waves.after_motion(self)
 
@@ -434,7 +470,7 @@ class Simulation:
             with tm("division"):
                 self._divide_mid()
             with tm("interaction"):
-                self._interaction()
+                self._interaction(mdbc_correct=False)
             with tm("integration"):
                 wp.launch(dt_variable, dim=1, inputs=[c, self.ictl, self.tctl, self.fmax, 8], device=dev)
                 wp.launch(self._sym_cor, dim=cap,
@@ -575,6 +611,8 @@ class Simulation:
             arr["rho_m1"] = self.integ.rho_m1[:n].numpy()
         if self.cfg.visco == 2:
             arr["tau"] = self.integ.tau[:n].numpy().reshape(n, 6)
+        if self.mdbc:
+            arr["normal"] = self.normal[:n].numpy()
         if sort:
             order = np.argsort(arr["idp"], kind="stable")
             arr = {k: v[order] for k, v in arr.items()}
