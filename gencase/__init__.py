@@ -11,7 +11,15 @@ Modules (numpy only; the XML reader is a lenient one of its own; no Warp):
 - :mod:`gencase.expr`     variables and ``#expressions``
 - :mod:`gencase.grid`     the lattice anchored at pointmin, the node canvas, flood fill
 - :mod:`gencase.shapes`   which nodes each shape gives (rules found with the probes)
-- :mod:`gencase.commands` the ``<commands>`` interpreter (draw modes, mk, transforms, ...)
+- :mod:`gencase.commands` the ``<commands>`` interpreter: dispatch, mk, draw modes,
+  variables, transforms, save/load of the state; the drawing commands by family in
+  :mod:`gencase.draw_solids` (boxes, spheres, cylinders, free draw),
+  :mod:`gencase.draw_surfaces` (points, lines, polygons, polyhedra, beach, extrude),
+  :mod:`gencase.draw_files` (meshes and bathymetry from files), :mod:`gencase.fills`
+  (fills and redraws), :mod:`gencase.extrude`, :mod:`gencase.dpctes`; the attribute rules in
+  :mod:`gencase.attributes`
+- :mod:`gencase.normals`  mDBC's boundary normals (``<initialize><boundnormal_*>``,
+  ``<normals>``)
 - :mod:`gencase.meshes`   STL (binary/ASCII), through meshio PLY/VTK/VTU surfaces, through
   VTK (imported only then) PolyData .vtp and multiblock .vtm
 - :mod:`gencase.build`    constants, particles in GenCase's idp order, hydrostatic density,

@@ -20,7 +20,10 @@ from sphsolver import params as sph_params
 from sphsolver.errors import InputError, closest_name
 from sphsolver.io import CaseData, MkBlock, XmlNode
 
-from .commands import Interpreter, int_list, missing_attribute, warn_unused_attributes
+from . import shapes
+from .attributes import missing_attribute, warn_unused_attributes
+from .commands import Interpreter
+from .draw_files import int_list
 from .expr import Variables, format_number
 from .grid import FREE_COVERED, Canvas
 from .normals import build_normals
@@ -770,7 +773,6 @@ class Case:
 
     def rotate_axis(self, v):
         """<rotateaxis mkbound|mkfluid angle><axisp1/><axisp2/>: rotates those particles."""
-        from .commands import _rot
         if "mkbound" in v.attrib:
             sel = self.mk == int(self.val(v, "mkbound")) + self.fluidcount + 1
         else:
@@ -780,7 +782,7 @@ class Case:
             ang = math.degrees(ang)
         p1 = np.array([self.val(v.find("axisp1"), k, 0.0) for k in "xyz"])
         p2 = np.array([self.val(v.find("axisp2"), k, 0.0) for k in "xyz"])
-        R = _rot(p2 - p1, ang)
+        R = shapes.rotation_matrix(p2 - p1, ang)
         self.pos[sel] = (self.pos[sel] - p1) @ R.T + p1
         self.limits = (self.pos.min(0), self.pos.max(0))
 

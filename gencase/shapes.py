@@ -30,6 +30,8 @@ Rules (tests/data/conformance/README.md and the probes):
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 SPHERE_SHELL = 0.6        # dp
@@ -616,3 +618,19 @@ def union(rs):
         sl = tuple(slice(l2[i] - lo[i], h2[i] - lo[i] + 1) for i in range(3))
         m[sl] |= mm
     return lo, hi, m
+
+
+def rotation_matrix(axis, ang_deg):
+    """GenCase's rotation by ang_deg degrees about axis: it turns by -ang (the right-hand
+    rule reversed, 28_transforms)."""
+    a = np.asarray(axis, dtype=np.float64)
+    n = np.linalg.norm(a)
+    if n == 0:
+        return np.eye(3)
+    u = a / n
+    t = math.radians(ang_deg) * -1.0
+    c, s = math.cos(t), math.sin(t)
+    x, y, z = u
+    return np.array([[c + x * x * (1 - c), x * y * (1 - c) - z * s, x * z * (1 - c) + y * s],
+                     [y * x * (1 - c) + z * s, c + y * y * (1 - c), y * z * (1 - c) - x * s],
+                     [z * x * (1 - c) - y * s, z * y * (1 - c) + x * s, c + z * z * (1 - c)]])

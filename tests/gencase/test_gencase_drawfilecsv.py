@@ -7,7 +7,7 @@ import shutil
 import numpy as np
 import pytest
 
-from gencase import commands, shapes
+from gencase import draw_files, shapes
 from gencase.cli import generate, main
 
 from xmlcase import case_xml
@@ -44,11 +44,11 @@ def bound(case):
 
 
 def test_reads_the_template_csv():
-    x, y, z = commands.read_bathymetry_csv(TEMPLATE_CSV)
+    x, y, z = draw_files.read_bathymetry_csv(TEMPLATE_CSV)
     assert x.tolist() == [0, 1, 1.5, 3, 3.2, 3.5, 3.7, 4, 6, 6.5]
     assert y.tolist() == [0, 0.5, 1, 1.5, 2, 2.5, 3]
     assert z.shape == (7, 10) and z.max() == 2 and z[2, 4] == 2 and z[0, 4] == 1
-    tris = commands.bathymetry_triangles(x, y, z)
+    tris = draw_files.bathymetry_triangles(x, y, z)
     assert tris.shape == (2 * 6 * 9, 3, 3)
     # the triangles tile the x-y rectangle once
     e1, e2 = tris[:, 1, :2] - tris[:, 0, :2], tris[:, 2, :2] - tris[:, 0, :2]
@@ -60,8 +60,8 @@ def test_template_terrain_is_a_closed_surface_near_the_heights(tmp_path):
     path = case_file(tmp_path, '<drawfilecsv file="Bathymetry.csv" mode="bathymetry" />')
     case = generate(path)
     b = bound(case)
-    x, y, z = commands.read_bathymetry_csv(TEMPLATE_CSV)
-    tris = commands.bathymetry_triangles(x, y, z)
+    x, y, z = draw_files.read_bathymetry_csv(TEMPLATE_CSV)
+    tris = draw_files.bathymetry_triangles(x, y, z)
     d = np.min([shapes.point_triangle_distance(b, t) for t in tris], axis=0)
     assert d.max() <= 0.6 * 0.1 * np.sqrt(3) + 1e-9
     # no hole: every lattice column over the grid has terrain nodes
@@ -104,7 +104,7 @@ def test_two_d_case_draws_the_profile_in_its_plane(tmp_path):
     b = bound(case)
     assert np.all(b[:, 1] == 1.0)
     # at y = 1 the terrain reaches 2 m between x 3.2 and 3.5, and is 0 at x <= 1
-    x, y, z = commands.read_bathymetry_csv(TEMPLATE_CSV)
+    x, y, z = draw_files.read_bathymetry_csv(TEMPLATE_CSV)
     prof = np.c_[x, z[2]]                           # the row y = 1 of the grid
     P = b[:, [0, 2]]
     d = np.full(len(P), np.inf)
