@@ -20,7 +20,10 @@ from sphsolver import params as sph_params
 from sphsolver.errors import InputError, closest_name
 from sphsolver.io import CaseData, MkBlock, XmlNode
 
-from .commands import Interpreter, int_list, missing_attribute, warn_unused_attributes
+from . import shapes
+from .attributes import missing_attribute, warn_unused_attributes
+from .commands import Interpreter
+from .draw_files import int_list
 from .expr import Variables, format_number
 from .grid import FREE_COVERED, Canvas
 from .normals import build_normals
@@ -258,7 +261,9 @@ class Case:
         pmin, dpv = self.lattice_origin, dp
 
         def roundpos(axis):
-            return lambda v: float(pmin[axis] + math.floor((v - pmin[axis]) / dpv + 0.5 + 1e-6) * dpv)
+            # the node nearest to v, rounded as GenCase rounds (no tolerance: roundposy(0.7)
+            # with pointmin -0.08 and dp 0.008 is 0.696, 97.4999... nodes up; Spheric2Dam_02M)
+            return lambda v: float(pmin[axis] + math.floor((v - pmin[axis]) / dpv + 0.5) * dpv)
         self.vars.extra_funcs.update({"roundposx": roundpos(0), "roundposy": roundpos(1),
                                       "roundposz": roundpos(2)})
 
@@ -266,13 +271,19 @@ class Case:
         self.moving_mkbound = set()
         self.floating_mkbound = {}
         mot = casedef.find("motion")
-        if mot is not None:
-            for obj in mot.children:
+
+        def objects(node):      # <objreal> at any depth of nested <obj>
+            for obj in node.children:
                 if obj.tag == "objreal":
                     ref = self.val(obj, "ref")
                     if ref is None:
                         raise self.err(obj, "<objreal> has no ref", 'ref="mkbound number"')
                     self.moving_mkbound.add(int(ref))
+                if obj.tag in ("obj", "objreal"):
+                    objects(obj)
+
+        if mot is not None:
+            objects(mot)
         fl = casedef.find("floatings")
         if fl is not None:
             for f in fl.children:
@@ -363,7 +374,6 @@ class Case:
         hswl) and in m (float32) along gravity: the depth below the top of each vertical
         run, or with tilted gravity the runs along x, y, z combined."""
         fc = self.fluidcount
-        codes = g.codes
         column = np.zeros(max(len(counts), 1), dtype=bool)
         column[1:min(fc, len(counts) - 1) + 1] = True
         for mkb in self.floating_mkbound:
@@ -500,6 +510,10 @@ class Case:
             # above the fluid counts) minus the lowest fluid node
             zmin, ztop = self.fluid_zrange
             self.hswl = float(ztop - zmin) if self.depth.size else 0.0
+            if self._gz != 1.0 and self.depth.size:
+                # tilted gravity: the largest of the combined depths the densities use
+                # (CaseOpenChannel_Re100_Def: 1.18352, not the 0.96 of the fluid's height)
+                self.hswl = float(self.depth.max())
         else:
             self.hswl = float(self.hswl_given)
         self.gnorm = float(np.linalg.norm(self.gravity))
@@ -759,7 +773,6 @@ class Case:
 
     def rotate_axis(self, v):
         """<rotateaxis mkbound|mkfluid angle><axisp1/><axisp2/>: rotates those particles."""
-        from .commands import _rot
         if "mkbound" in v.attrib:
             sel = self.mk == int(self.val(v, "mkbound")) + self.fluidcount + 1
         else:
@@ -769,7 +782,7 @@ class Case:
             ang = math.degrees(ang)
         p1 = np.array([self.val(v.find("axisp1"), k, 0.0) for k in "xyz"])
         p2 = np.array([self.val(v.find("axisp2"), k, 0.0) for k in "xyz"])
-        R = _rot(p2 - p1, ang)
+        R = shapes.rotation_matrix(p2 - p1, ang)
         self.pos[sel] = (self.pos[sel] - p1) @ R.T + p1
         self.limits = (self.pos.min(0), self.pos.max(0))
 

@@ -66,6 +66,9 @@ def log_setup(log, case, sim, prm: dict, from_command_line: set):
         log(f"Note: {note}")
     if sim.motion_table.nobj:
         log(f"Motion: {sim.motion_table.nobj} objects, {len(sim.motion_table.segments)} segments")
+    if sim.acc_input is not None:
+        for line in sim.acc_input.describe():
+            log(line)
     log(f"Particles: {sim.n0} ({sim.nbound} bound, {sim.nfluid0} fluid); capacity {sim.capacity}")
     if sim.floating is not None:
         for line in sim.floating.describe():

@@ -41,7 +41,7 @@ from ..errors import InputError
 from ..kernels import kernel_fac, kernel_w
 from ..neighbours import CellGrid, cell_hi, cell_lo, cell_linear
 from ..state import Consts
-from .motion import MotionSeg, _angle, _rotate
+from .motion import Rigid
 
 # DualSPHysics's determinant limit is the float 1e-3f, compared with a double determinant
 DETERM_LIMIT = float(np.float32(1.0e-3))
@@ -239,14 +239,12 @@ def case_normals_by_idp(case, idp) -> np.ndarray:
 
 
 @wp.kernel
-def rotate_normals(segs: wp.array(dtype=MotionSeg), obj_first: wp.array(dtype=wp.int32),
-                   obj_count: wp.array(dtype=wp.int32), mk_to_obj: wp.array(dtype=wp.int32),
-                   tctl: wp.array(dtype=wp.float64), ictl: wp.array(dtype=wp.int32),
-                   ptype: wp.array(dtype=wp.uint8), mk: wp.array(dtype=wp.uint16),
-                   normal: wp.array(dtype=wp.vec3)):
-    """The normals of moving particles turn with the rotations of their motion over
+def rotate_normals(step: wp.array(dtype=Rigid), mk_to_obj: wp.array(dtype=wp.int32),
+                   ictl: wp.array(dtype=wp.int32), ptype: wp.array(dtype=wp.uint8),
+                   mk: wp.array(dtype=wp.uint16), normal: wp.array(dtype=wp.vec3)):
+    """The normals of moving particles turn with the rotation of their object's step over
     [t, t + dt] (DualSPHysics ``MoveMatBound``: the ghost point moves with the body, so
-    n <- R n); translations leave them unchanged.  Launched with the motion."""
+    n <- R n; a translation has R = 1 exactly).  Launched after the motion."""
     i = wp.tid()
     if ictl[1] != 0 or i >= ictl[0]:
         return
@@ -255,30 +253,15 @@ def rotate_normals(segs: wp.array(dtype=MotionSeg), obj_first: wp.array(dtype=wp
     o = mk_to_obj[int(mk[i])]
     if o < 0:
         return
-    t = tctl[0]
-    tb = t + tctl[1]
-    n = wp.vec3d(normal[i])
-    zero = wp.vec3d(wp.float64(0.0), wp.float64(0.0), wp.float64(0.0))
-    turned = int(0)
-    for k in range(obj_first[o], obj_first[o] + obj_count[o]):
-        sg = segs[k]
-        ta = wp.max(t, sg.t0)
-        te = wp.min(tb, sg.t1)
-        if te > ta:
-            if sg.kind == 3 or sg.kind == 4 or sg.kind == 6:
-                n = _rotate(n, zero, sg.p2 - sg.p1,
-                            _angle(sg, te - sg.t0) - _angle(sg, ta - sg.t0))
-                turned = 1
-    if turned == 1:
-        normal[i] = wp.vec3(n)
+    normal[i] = wp.vec3(step[o].R * wp.vec3d(normal[i]))
 
 
 def launch_rotation(sim):
     """After the motion of a step (the same [t, t + dt])."""
     m = sim.motion
     wp.launch(rotate_normals, dim=sim.capacity,
-              inputs=[m.segs, m.first, m.count, m.mk_to_obj, sim.tctl, sim.ictl, sim.p.type,
-                      sim.p.mk, sim.normal], device=sim.device)
+              inputs=[m.step, m.mk_to_obj, sim.ictl, sim.p.type, sim.p.mk, sim.normal],
+              device=sim.device)
 
 
 def launch_correction(sim):

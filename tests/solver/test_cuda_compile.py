@@ -8,7 +8,7 @@ import pytest
 import warp as wp
 
 from sphsolver import division, integrators, interaction, neighbours
-from sphsolver.physics import boundary_mdbc, floating
+from sphsolver.physics import acceleration_input, boundary_mdbc, floating, motion
 from sphsolver.state import Config
 
 
@@ -42,7 +42,8 @@ def test_solver_modules_compile_for_cuda():
               integrators.make_symplectic_cor(True).module, integrators.make_verlet(True).module,
               floating.ft_forces.module, boundary_mdbc.rotate_normals.module,
               boundary_mdbc.make_correction(2, 2, False).module,
-              boundary_mdbc.make_correction(1, 3, True).module):
+              boundary_mdbc.make_correction(1, 3, True).module, motion.motion_objects.module,
+              acceleration_input.add_acceleration_input.module):
         assert _compile(m)
     for dt in (wp.vec3d, wp.vec3, wp.float32, wp.uint32, wp.uint16, wp.uint8, wp.int32,
                wp.spatial_vector):

@@ -4,6 +4,7 @@ rotation, sinusoidal translation and rotation, in one chain (GenCase_CaseTemplat
 import math
 
 import numpy as np
+import pytest
 
 import casebuild as cb
 from sphsolver.io import XmlNode, list_parts, read_part
@@ -28,12 +29,14 @@ def motion_block():
                          X("phase", x=90, y=0, z=0)], id=5, duration=0.01, next=6,
           anglesunits="degrees"),
         X("mvrotsinu", [X("freq", v=10), X("ampl", v=30), X("phase", v=0)] + axis, id=6,
-          duration=-1, anglesunits="degrees"),
+          duration=10, anglesunits="degrees"),
     ], ref=1)])
 
 
 def rot(p, th):
-    u = (AX2 - AX1) / np.linalg.norm(AX2 - AX1)
+    """p turned by the movement angle th about AX1 -> AX2: DualSPHysics turns clockwise seen
+    from AX2 towards AX1 (right-handed about AX1 - AX2)."""
+    u = (AX1 - AX2) / np.linalg.norm(AX2 - AX1)
     r = p - AX1
     return AX1 + r * math.cos(th) + np.cross(u, r) * math.sin(th) + u * (u @ r) * (1 - math.cos(th))
 
@@ -66,7 +69,7 @@ def analytic(p, T):
             if kind == "lin":
                 v = df(T - t0)
             else:
-                u = (AX2 - AX1) / np.linalg.norm(AX2 - AX1)
+                u = (AX1 - AX2) / np.linalg.norm(AX2 - AX1)
                 v = np.cross(u * df(T - t0), p - AX1)
     return p, v
 
@@ -98,9 +101,13 @@ def test_motion_chain_is_exact(tmp_path):
     assert np.abs(a["pos"][sel] - p0).max() > 0.02
 
 
-def test_unsupported_motion_exit_2(tmp_path, capsys):
+@pytest.mark.parametrize("move,text", [
+    (X("mvspin", id=1, duration=1), "mvspin"),
+    (X("mvrect", [X("velocity", x=1)], id=1, duration=1), "<mvrect><velocity>"),
+])
+def test_unknown_movement_exit_2(tmp_path, capsys, move, text):
     case = cb.dambreak_val2d(dp=0.05)
-    case.blocks["motion"] = X("motion", [X("objreal", [X("begin", mov=1, start=0),
-                                                       X("mvcir", id=1, duration=1)], ref=0)])
+    case.blocks["motion"] = X("motion", [X("objreal", [X("begin", mov=1, start=0), move],
+                                           ref=0)])
     assert cb.run_cli(case, tmp_path, "--tmax", "0.01") == 2
-    assert "mvcir" in capsys.readouterr().err
+    assert text in capsys.readouterr().err
