@@ -80,14 +80,14 @@ from .inout_reader import (INPUT_CONVERT, INPUT_NONE, INPUT_REMOVE, REFILL_ADVAN
                            REFILL_SIMPLE_FULL, RHO_CONSTANT, RHO_EXTRAPOLATED, RHO_HYDROSTATIC,
                            VEL_EXTRAPOLATED, VEL_INTERPOLATED, ZSURF_CALCULATED,
                            ZSURF_UNDEFINED)
+from .inout_gauge import ZsurfGauges, surface_from_gauge, zsurf_merge_kernel
 from .inout_records import COUNTER_NAMES, Counters, InOutRecords
 from .inout_zones import CaseGeometry, InOutConfig, flow_to_vel, parse_inout
 from .inout_extrapolate import (C_CREATED, C_REM_INPUT, C_REM_OUT, C_REM_ZSURF, C_TO_BUFFER,
                                 C_TO_FLUID, NCOUNT, assign_zones_kernel, buffer_analytic_kernel,
                                 classify_kernel, constrain_motion_kernel, create_kernel,
                                 creation_flags_kernel, extrapolate_kernel, fill_new_kernel,
-                                commit_created_kernel, zero_new_tau_kernel,
-                                gauge_kernel)
+                                commit_created_kernel, zero_new_tau_kernel)
 
 TYPE_FLUID = 3
 TYPE_BUFFER = 4
@@ -158,7 +158,6 @@ class InOut(InOutRecords):
         self.set_periodic(np.zeros((1, 3)), geo.domain_min, geo.domain_max)
         self._zone_buf = None
         self._step_buf = None
-        self._gauge_cache = {}
 
     # ------------------------------------------------------------------ construction
     @classmethod
@@ -215,6 +214,9 @@ class InOut(InOutRecords):
         self.w_mk = i32([z.mk for z in Z])
         nz = len(Z)
         self._w_zs64 = wp.zeros(nz, dtype=wp.float64, device=dev)
+        self._w_zs_given = wp.zeros(nz, dtype=wp.float64, device=dev)
+        self.gauges = ZsurfGauges(Z, self.dim, self.dp, dev)
+        self.gauges.push(self.zsurf_current)
         self._w_counts = wp.zeros((nz, NCOUNT), dtype=wp.int32, device=dev)
         self._w_counts_total = wp.zeros((nz, NCOUNT), dtype=wp.int64, device=dev)
         self._w_new_range = wp.zeros(2, dtype=wp.int32, device=dev)
@@ -490,9 +492,8 @@ class InOut(InOutRecords):
         self.nstep += 1
         dev = self.device
         A = arrays
-        zs = self.zsurf_at(time)
+        self._zsurf_to_device(time)
         wzs = self._w_zs64
-        self._upload(wzs, np.minimum(zs, 1e300))
         cap = A["pos"].shape[0]
         if self._step_buf is None or self._step_buf[0].shape[0] < cap:
             self._step_buf = tuple(wp.zeros(cap, dtype=wp.int32, device=dev) for _ in range(3))
@@ -517,17 +518,19 @@ class InOut(InOutRecords):
                   inputs=[counts, self.nz, ictl, new_range, self._w_counts_total], device=dev)
         adv = [i for i, z in enumerate(self.zones) if z.refilling == REFILL_ADVANCED]
         if adv and self._refilling_step():
-            self._advanced_refill_device(A, ictl, adv, zs)
+            self._advanced_refill_device(A, ictl, adv, time)
         if A.get("vel_m1") is not None:
             wp.launch(fill_new_kernel, dim=cap,
                       inputs=[new_range, A["vel_m1"], A["rho_m1"], float(self.rho0)], device=dev)
         if A.get("tau") is not None and A["tau"].shape[0] == cap:
             wp.launch(zero_new_tau_kernel, dim=cap, inputs=[new_range, A["tau"]], device=dev)
 
-    def _advanced_refill_device(self, A, ictl, adv, zs):
+    def _advanced_refill_device(self, A, ictl, adv, time):
         """Advanced refilling of the zones ``adv`` (host): appends the new buffer particles
         after those of the step, advancing ``ictl`` and the range of new particles."""
         from ..state import I_NEXT_IDP, I_NP
+        self.pull_zsurf()
+        zs = self.zsurf_at(time)
         ctl = ictl.numpy().copy()       # a copy: on the CPU device numpy() is a view
         rng = self._w_new_range.numpy().copy()
         m, next_idp = int(ctl[I_NP]), int(ctl[I_NEXT_IDP])
@@ -662,7 +665,7 @@ class InOut(InOutRecords):
         if dim == 0:
             return
         zone = self.assign_zones(pos, ptype, count=count)
-        zs = self.zsurf_at(time)
+        self._zsurf_to_device(time)
         c0, c1, frac = [], [], []
         for z in self.zones:
             if z.velocity.analytic:
@@ -679,7 +682,6 @@ class InOut(InOutRecords):
         self._upload(wc0, np.asarray(c0, dtype=np.float32))
         self._upload(wc1, np.asarray(c1, dtype=np.float32))
         self._upload(wf, np.asarray(frac, dtype=np.float32))
-        self._upload(wzs, np.minimum(zs, 3.0e38).astype(np.float32))
         wp.launch(buffer_analytic_kernel, dim=dim,
                   inputs=[pos, zone, count, self.w_dir, self.w_vel_on, self.w_profile, wc0,
                           wc1, wf, self.w_refill, self.w_rho_mode, wzs, float(self.rho0),
@@ -732,48 +734,42 @@ class InOut(InOutRecords):
                   inputs=[pos_before, pos_after, zone, count, self.w_normal_only, self.w_dir],
                   device=self.device)
 
-    def _gauge_points(self, z):
-        top = float(z.gauge_top)
-        zmin = float(z.zsurf.zmin)
-        npts = max(2, int((top - zmin + 0.01 * self.dp) / self.dp) + 1)
-        g = np.repeat(z.gauge_point[None, :], npts, axis=0)
-        g[:, 2] = zmin + self.dp * np.arange(npts)
-        return g
-
-    def _gauge_arrays(self, i, z):
-        """The gauge points of zone i (host), on the device, and the device output array:
-        built once (the points do not move), not every step."""
-        if i not in self._gauge_cache:
-            g = self._gauge_points(z)
-            self._gauge_cache[i] = (g, wp.array(g, dtype=wp.vec3d, device=self.device),
-                                    wp.zeros(g.shape[0], dtype=float, device=self.device))
-        return self._gauge_cache[i]
-
     def zsurf_unmeasured(self):
         """Calculated zsurf levels before their first measurement: 0 (m), as DualSPHysics
         v5.4's mesh gauge holds them until it first measures."""
         for i, z in enumerate(self.zones):
             if z.zsurf.mode == ZSURF_CALCULATED:
                 self.zsurf_current[i] = 0.0
+        self.gauges.push(self.zsurf_current)
 
     def measure_zsurf(self, pos, ptype, rho, grid, sorted_index=False):
-        """Water level in front of zones with a calculated zsurf (§8.3), from the particles
-        as they are: DualSPHysics measures it after the particle update and before the
-        inout step (``RunGaugeSystem`` then ``InOutComputeStep``), with the cell list of
-        the previous division, and the step and the buffer update use that level."""
-        for i, z in enumerate(self.zones):
-            if z.zsurf.mode != ZSURF_CALCULATED:
-                continue
-            g, wg, out = self._gauge_arrays(i, z)
-            wp.launch(gauge_kernel, dim=g.shape[0],
-                      inputs=[grid, 1 if sorted_index else 0, pos, ptype, rho, wg,
-                              float(self.h), self.kernel, self.dim, float(self.mass),
-                              self.w_images, int(self.w_images.shape[0]), self.w_dom[0],
-                              self.w_dom[1], out],
-                      device=self.device)
-            self.zsurf_current[i] = surface_from_gauge(g[:, 2], out.numpy(),
-                                                       0.4 if self.dim == 2 else 0.5)
+        """Water level in front of zones with a calculated zsurf (§8.3, :mod:`.inout_gauge`),
+        from the particles as they are, on the device: DualSPHysics measures it after the
+        particle update and before the inout step (``RunGaugeSystem`` then
+        ``InOutComputeStep``), with the cell list of the previous division, and the step
+        and the buffer update use that level (:meth:`pull_zsurf` brings it to
+        ``zsurf_current``)."""
+        self.gauges.measure(grid, 1 if sorted_index else 0, pos, ptype, rho, self.h,
+                            self.kernel, self.dim, self.mass, self.w_images, self.w_dom[0],
+                            self.w_dom[1])
 
+    def pull_zsurf(self):
+        """``zsurf_current`` of the calculated zones from the device (a host read)."""
+        self.gauges.pull(self.zsurf_current)
+
+    def _zsurf_to_device(self, time):
+        """The zsurf of every zone at ``time`` in the device arrays of the step kernels
+        (float64) and the buffer kernel (float32): given levels from the host (written when
+        they change), calculated ones from the device."""
+        zs = np.where(self.gauges.mask, 0.0, self.zsurf_at(time))
+        self._upload(self._w_zs_given, zs)
+        wp.launch(zsurf_merge_kernel, dim=self.nz,
+                  inputs=[self._w_zs_given, self.gauges.level, self.gauges.calculated,
+                          self._w_zs64, self._w_profile_now[3]], device=self.device)
+
+    def restore(self, attrs: dict, source: str = ""):
+        super().restore(attrs, source)
+        self.gauges.push(self.zsurf_current)
 
     def config_lines(self) -> list:
         lines = self.config.describe()
@@ -796,26 +792,6 @@ def _copy_buffer_kernel(zone: wp.array(dtype=wp.int32), count: wp.array(dtype=wp
     if zone[i] >= 0:
         vel2[i] = vel[i]
         rho2[i] = rho[i]
-
-
-def surface_from_gauge(z: np.ndarray, fill: np.ndarray, limit: float) -> float:
-    """Free-surface level on a vertical gauge of equally spaced points ``z`` (bottom up),
-    as DualSPHysics v5.4's mesh gauge finds it (``JGaugeMesh::CalculeCpuT``): going up,
-    the first point whose ``fill`` is below ``limit`` after one above it; the level lies
-    between the point before it and it, at the fraction (limit - f_a) / (f - f_a) of the
-    spacing, f_a being the last fill above the limit.  No point above the limit: the
-    gauge bottom; no crossing after one: the gauge top.  ``<zsurffit>`` is not applied
-    (v5.4 adds it only with its older gauge, JGaugeSwl)."""
-    above = fill > limit
-    if not above.any():
-        return float(z[0])
-    k0 = int(np.argmax(above))
-    below = np.nonzero(fill[k0:] < limit)[0]
-    if below.size == 0:
-        return float(z[-1])
-    k = k0 + int(below[0])
-    f_a = fill[k0:k][above[k0:k]][-1]
-    return float(z[k - 1] + (z[1] - z[0]) * (limit - f_a) / (fill[k] - f_a))
 
 
 __all__ = ["InOut", "StepResult", "pairs_within", "surface_from_gauge", "REASON_INOUT",

@@ -200,8 +200,9 @@ class SolverHook:
     def summary(self) -> dict:
         """Counters per zone (lists: one entry per zone) and the zone state; the counters
         "*_interval" cover the time since the previous call (one call per part).  Reads the
-        device counters and the count (output times only)."""
+        device counters, the count and the calculated zsurf (output times only)."""
         self.io.sync_counters()
+        self.io.pull_zsurf()
         self.io.next_idp = int(self.sim.ictl.numpy()[self._I_NEXT_IDP])
         self._n_bound = self.sim.n()
         a = self.io.part_attrs()

@@ -383,6 +383,8 @@ def test_calculated_zsurf_from_gauge():
     assert z.zsurf.zmin == pytest.approx(DP) and z.gauge_top == pytest.approx(H)
     pos, vel, rho, typ = _device_arrays(p)
     io.measure_zsurf(pos, typ, rho, _grid(pos, io.h), sorted_index=True)
+    assert io.zsurf_at(0.0)[0] == 0.5          # measured on the device, not yet pulled
+    io.pull_zsurf()
     # water up to the zone's top: the gauge never dries, level = its top (no zsurffit)
     assert io.zsurf_at(0.0)[0] == pytest.approx(H)
     # lower water in front of the zone (top row z = 0.12): the 0.4 crossing of the fill
@@ -391,6 +393,7 @@ def test_calculated_zsurf_from_gauge():
     q = {k: v[low] for k, v in p.items()}
     pos, vel, rho, typ = _device_arrays(q)
     io.measure_zsurf(pos, typ, rho, _grid(pos, io.h), sorted_index=True)
+    io.pull_zsurf()
     assert 0.12 < io.zsurf_at(0.0)[0] < 0.12 + DP
     # crossing between points 3 and 4, interpolated from the last fill above the limit
     assert surface_from_gauge(np.arange(5.0), np.array([0.2, 1, 1, 0.5, 0]), 0.4) == \
