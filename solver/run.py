@@ -44,7 +44,8 @@ module is imported lazily (``from .physics import inout_hook``).  The module pro
                                        # With Verlet also write sim.integ.vel_m1/rho_m1.
     obj.summary() -> dict              # optional: counters for Run.out/Run.json/part attrs
 
-``t_next`` = t^n + dt [s] and ``dt`` [s] are host floats.  ``sim.grow(capacity)`` re-allocates
+``t_next`` = t^n + dt [s] and ``dt`` [s] are host floats, read from the device only when
+``obj.needs_host_time`` (zones whose imposed values change with time), else None.  ``sim.grow(capacity)`` re-allocates
 with a larger capacity keeping particles, flags and zones; ``sim.replace_particles(dict)``
 replaces the whole particle set (host arrays) keeping time and counters.  ``sim``
 (:class:`sphsolver.simulation.Simulation`) exposes: ``sim.p`` (Particles: pos vec3d, vel

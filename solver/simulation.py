@@ -548,8 +548,10 @@ class Simulation:
         tm = self._timed
         self._segment("advance", self._advance)
         with tm("inout.step"):
-            t, dt = self.tctl.numpy()[[T_T, T_DT]]
-            t_next, dt = float(t + dt), float(dt)
+            t_next = dt = None
+            if self.inout.needs_host_time:
+                t, dt = self.tctl.numpy()[[T_T, T_DT]]
+                t_next, dt = float(t + dt), float(dt)
             self.inout.step(self, t_next, dt)
         self._segment("divide", self._divide_timed)
         with tm("inout.update_buffer"):

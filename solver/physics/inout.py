@@ -78,8 +78,8 @@ from ..errors import InputError
 from .inout_points import box_outside_distance_np, orthonormal_pair, pairs_within
 from .inout_reader import (INPUT_CONVERT, INPUT_NONE, INPUT_REMOVE, REFILL_ADVANCED,
                            REFILL_SIMPLE_FULL, RHO_CONSTANT, RHO_EXTRAPOLATED, RHO_HYDROSTATIC,
-                           VEL_EXTRAPOLATED, VEL_INTERPOLATED, ZSURF_CALCULATED,
-                           ZSURF_UNDEFINED)
+                           VEL_EXTRAPOLATED, VEL_INTERPOLATED, VEL_VARIABLE,
+                           ZSURF_CALCULATED, ZSURF_UNDEFINED, ZSURF_VARIABLE)
 from .inout_gauge import ZsurfGauges, surface_from_gauge, zsurf_merge_kernel
 from .inout_records import COUNTER_NAMES, Counters, InOutRecords
 from .inout_zones import CaseGeometry, InOutConfig, flow_to_vel, parse_inout
@@ -472,6 +472,13 @@ class InOut(InOutRecords):
         res.particles = out
         assert out["pos"].shape[0] == res.n_after
         return out
+
+    @property
+    def time_dependent(self) -> bool:
+        """Whether a zone's imposed values change with time (variable velocity or zsurf,
+        interpolated velocity); otherwise the step needs no time from the host."""
+        return any(z.velocity.mode in (VEL_VARIABLE, VEL_INTERPOLATED)
+                   or z.zsurf.mode == ZSURF_VARIABLE for z in self.zones)
 
     def buffer_bound(self) -> int:
         """An upper bound of the particles one step can create (capacity planning)."""

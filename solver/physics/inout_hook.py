@@ -31,6 +31,8 @@ def setup(sim):
 class InactiveHook:
     """The hook of a case whose <inout> block is switched off: does nothing."""
 
+    needs_host_time = False
+
     def step(self, sim, t_next, dt):
         return None
 
@@ -54,6 +56,8 @@ class SolverHook:
         self.io = InOut.from_case(sim.case, device=sim.device, kernel=int(sim.cfg.kernel),
                                   domain=(sim.pointmin, sim.pointmax))
         self.verlet = not sim.symplectic
+        # zones constant in time: the step's t_next and dt are not read from the device
+        self.needs_host_time = self.io.time_dependent
         self._prev_positions = None
         self._restarted = False
         self.io.set_periodic(sim.images_np, sim.pointmin, sim.pointmax)

@@ -1,0 +1,75 @@
+"""Host round trips of a step with inlet/outlet zones (solver/run.py "INOUT HOOK"): the zone
+bookkeeping (counts, creation, conversion, the calculated zsurf, the buffer update) stays on
+the device, so a step copies nothing between host and device; the only read left is the
+particle count, taken when the host bound of n (count at its last read plus the most one
+step can create) does not fit the capacity."""
+
+import numpy as np
+import pytest
+import warp as wp
+
+from sphsolver.case_support import resolved_parameters
+from sphsolver.simulation import Simulation
+from sphsolver.state import T_NEXT_OUT, T_TMAX
+from test_inout_solver import U, _case
+from test_inout_step import DP, H, channel_case, zone
+
+STEPS = 60
+
+
+def _calculated_zsurf_case():
+    zs = f"<imposezsurf mode='0'><zsurf value='{H}'/></imposezsurf>"
+    inlet = zone(1, "right", f"<imposevelocity mode='0'><velocity v='{U}'/></imposevelocity>",
+                 2, extra="<imposerhop mode='1'/>" + zs)
+    outlet = zone(2, "left", "<imposevelocity mode='2'/>", 1, layers=6, refilling=0,
+                  extra="<imposerhop mode='1'/><imposezsurf mode='2'><zsurf0 value='0.2'/>"
+                  "</imposezsurf>")
+    case = channel_case("<inout>" + inlet + outlet + "</inout>", length=0.6)
+    p = case.particles
+    p["vel"][p["type"] == 3, 0] = U
+    case.constants.update(mass_fluid=1000 * DP ** 2, mass_bound=1000 * DP ** 2,
+                          cflnumber=0.2, coefh=1.2, hswl=H)
+    case.parameters.update({"StepAlgorithm": 2, "Visco": 0.01, "DensityDT": 1,
+                            "ViscoBoundFactor": 0.0})
+    return case
+
+
+def _transfers_per_step(case, monkeypatch):
+    """(host copies of arrays other than the count word, reads of the count word) over
+    STEPS steps after the first."""
+    sim = Simulation(case, "cpu", resolved_parameters(case, {}), stable=True)
+    sim.initialise()
+    ictl, tctl = (a.copy() for a in sim.control())
+    tctl[T_NEXT_OUT] = tctl[T_TMAX] = 10.0        # no output time (halt) in the steps
+    sim.set_control(ictl, tctl)
+    sim.step()
+    counts = {"other": 0, "ictl": 0}
+    numpy, assign = wp.array.numpy, wp.array.assign
+
+    def counted_numpy(self):
+        counts["ictl" if self is sim.ictl else "other"] += 1
+        return numpy(self)
+
+    def counted_assign(self, src):
+        if not isinstance(src, wp.array):
+            counts["other"] += 1
+        return assign(self, src)
+
+    monkeypatch.setattr(wp.array, "numpy", counted_numpy)
+    monkeypatch.setattr(wp.array, "assign", counted_assign)
+    for _ in range(STEPS):
+        sim.step()
+    monkeypatch.undo()
+    return counts, sim.inout.summary()
+
+
+@pytest.mark.parametrize("make", [lambda: _case(2), lambda: _case(1), _calculated_zsurf_case],
+                         ids=["symplectic", "verlet", "calculated-zsurf"])
+def test_inout_step_copies_nothing_to_or_from_the_host(make, monkeypatch):
+    counts, summary = _transfers_per_step(make(), monkeypatch)
+    assert counts["other"] == 0
+    # the capacity holds several steps' worth of new particles: the count is read at most
+    # every other step
+    assert counts["ictl"] <= STEPS // 2
+    # the steps did their bookkeeping: buffer particles turned fluid and new ones came
+    assert sum(summary["to_fluid_total"]) > 0 and sum(summary["created_total"]) > 0
