@@ -49,3 +49,16 @@ def test_solver_modules_compile_for_cuda():
                wp.spatial_vector):
         g, c = division.gather_kernel(dt)
         assert _compile(g.module) and _compile(c.module)
+
+
+def test_inout_modules_compile_for_cuda():
+    """The inlet/outlet kernels (step on the device, buffer update, gauge); the generic
+    ones get the overload the solver launches (type as uint8)."""
+    wp.init()
+    from sphsolver.physics import inout, inout_extrapolate as ix, inout_gauge
+    u8 = wp.array(dtype=wp.uint8)
+    for k in (ix.assign_zones_kernel, ix.extrapolate_kernel, ix.gauge_kernel):
+        wp.overload(k, {"ptype": u8})
+    for m in (ix.classify_kernel.module, inout_gauge.surface_kernel.module,
+              inout._copy_buffer_kernel.module):
+        assert _compile(m)
