@@ -17,6 +17,11 @@ from .inout import TYPE_BUFFER, InOut
 from .inout_reader import VEL_INTERPOLATED
 from .inout_records import STATE_PREFIX
 
+# steps of new particles (``InOut.buffer_bound`` each) the capacity holds beyond the count
+# when it grows: the host reads the count at most once in that many steps
+HEADROOM_STEPS = 16
+
+
 def setup(sim):
     """Build the zones of ``sim.case`` on ``sim.device`` and set up the buffers (hook of
     ``Simulation.initialise``).  A restart (``sim.restart_attrs``: the attributes of the
@@ -134,12 +139,15 @@ class SolverHook:
     def _ensure_capacity(self, sim):
         """Room for the particles one step may create (``buffer_bound``), judged from a host
         bound of n: the count at its last host read plus ``buffer_bound`` per step since
-        (the division only removes).  n is read only when that bound does not fit."""
+        (the division only removes).  n is read only when that bound does not fit; a
+        capacity too small for HEADROOM_STEPS more steps grows, so that the read comes
+        back at most every HEADROOM_STEPS steps."""
         need = self.io.buffer_bound()
         if self._n_bound + need > sim.capacity:
             self._n_bound = sim.n()
-            if self._n_bound + need > sim.capacity:
-                sim.grow(self._capacity_for(self._n_bound + need))  # keeps particles, zones
+            if self._n_bound + HEADROOM_STEPS * need > sim.capacity:
+                # keeps particles, flags and zones
+                sim.grow(self._capacity_for(self._n_bound + HEADROOM_STEPS * need))
 
     def _constrain(self, sim, host, n, dt):
         """Interpolated-velocity zones: buffer particles move along n only (§8.5).  The

@@ -9,6 +9,7 @@ import pytest
 import warp as wp
 
 from sphsolver.case_support import resolved_parameters
+from sphsolver.physics.inout_hook import HEADROOM_STEPS
 from sphsolver.simulation import Simulation
 from sphsolver.state import T_NEXT_OUT, T_TMAX
 from test_inout_solver import U, _case
@@ -43,20 +44,30 @@ def _transfers_per_step(case, monkeypatch):
     tctl[T_NEXT_OUT] = tctl[T_TMAX] = 10.0        # no output time (halt) in the steps
     sim.set_control(ictl, tctl)
     sim.step()
-    counts = {"other": 0, "ictl": 0}
-    numpy, assign = wp.array.numpy, wp.array.assign
+    counts = {"other": 0, "ictl": 0, "grow": 0}
+    numpy, assign, grow = wp.array.numpy, wp.array.assign, sim.grow
+    in_grow = []
 
     def counted_numpy(self):
-        counts["ictl" if self is sim.ictl else "other"] += 1
+        if not in_grow:
+            counts["ictl" if self is sim.ictl else "other"] += 1
         return numpy(self)
 
     def counted_assign(self, src):
-        if not isinstance(src, wp.array):
+        if not isinstance(src, wp.array) and not in_grow:
             counts["other"] += 1
         return assign(self, src)
 
+    def counted_grow(capacity):
+        # a re-allocation (rare, host work by design) is counted apart
+        counts["grow"] += 1
+        in_grow.append(1)
+        grow(capacity)
+        in_grow.pop()
+
     monkeypatch.setattr(wp.array, "numpy", counted_numpy)
     monkeypatch.setattr(wp.array, "assign", counted_assign)
+    monkeypatch.setattr(sim, "grow", counted_grow)
     for _ in range(STEPS):
         sim.step()
     monkeypatch.undo()
@@ -68,8 +79,9 @@ def _transfers_per_step(case, monkeypatch):
 def test_inout_step_copies_nothing_to_or_from_the_host(make, monkeypatch):
     counts, summary = _transfers_per_step(make(), monkeypatch)
     assert counts["other"] == 0
-    # the capacity holds several steps' worth of new particles: the count is read at most
-    # every other step
-    assert counts["ictl"] <= STEPS // 2
+    # after a read of the count the capacity holds HEADROOM_STEPS steps' worth of new
+    # particles (growing once if it did not): the next read comes that many steps later
+    assert counts["grow"] <= 1
+    assert counts["ictl"] <= STEPS // HEADROOM_STEPS + 1
     # the steps did their bookkeeping: buffer particles turned fluid and new ones came
     assert sum(summary["to_fluid_total"]) > 0 and sum(summary["created_total"]) > 0
