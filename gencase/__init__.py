@@ -22,10 +22,11 @@ Modules (numpy only; the XML reader is a lenient one of its own; no Warp):
   ``<normals>``)
 - :mod:`gencase.meshes`   STL (binary/ASCII), through meshio PLY/VTK/VTU surfaces, through
   VTK (imported only then) PolyData .vtp and multiblock .vtm
-- :mod:`gencase.build`    constants, particles in GenCase's idp order, hydrostatic density,
+- :mod:`gencase.build`    the case: constants, hydrostatic density, floating bodies, the
+  blocks stored for the solver (``periodic`` from the periodic parameter keys: present =
+  on, as DualSPHysics); the particles in GenCase's idp order in :mod:`gencase.gather`;
   initial velocities (``<initials>`` and ``<special><initialize><fluidvelocity>``, which
-  DualSPHysics applies at solver start), floating bodies, the blocks stored for the solver
-  (``periodic`` from the periodic parameter keys: present = on, as DualSPHysics)
+  DualSPHysics applies at solver start) in :mod:`gencase.initial_state`
 - :mod:`gencase.output`   the files, written under temporary names and renamed at the end
 - :mod:`gencase.cli`      the command line
 
