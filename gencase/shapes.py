@@ -443,7 +443,6 @@ def _slab_triangles(Ts, lo, hi, m, t, grid, delta):
     rows = np.arange(len(Ts))
     na = thi[rows, ab[:, 0]] - tlo[rows, ab[:, 0]] + 1
     nb = thi[rows, ab[:, 1]] - tlo[rows, ab[:, 1]] + 1
-    ncol = na * nb
     # a column holds at most 2*(t/|n_c| + 1) + 1 <= 5 candidates: batches by columns
     cum = np.cumsum(na * nb)
     per = max(1, CANDIDATES_PER_BATCH // 5)

@@ -34,8 +34,6 @@ PARAMS = [pytest.param(p, marks=pytest.mark.xfail(
 @pytest.mark.parametrize("probe", PARAMS)
 def test_probe(probe, tmp_path, checker):
     pdir = os.path.join(CONFORMANCE, probe)
-    with open(os.path.join(pdir, "expected.json")) as f:
-        exp = json.load(f)
     args = [os.path.join(pdir, "case.xml"), str(tmp_path), "--name", "case", "--quiet"]
     assert main(args) == 0
     ours = checker.read_ours(str(tmp_path / "case.h5"))

@@ -1,6 +1,5 @@
 """Round trips of case and part files, atomic writes and clear errors on foreign files."""
 
-import os
 import subprocess
 import sys
 import textwrap

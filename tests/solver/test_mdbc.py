@@ -1,7 +1,6 @@
 """mDBC (physics/boundary_mdbc.py): the ghost-node correction against its analytic
 properties, the restart, and the exit-2 refusals."""
 
-import os
 
 import numpy as np
 import pytest
