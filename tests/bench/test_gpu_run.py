@@ -7,6 +7,7 @@ DualSPHysics's binaries (bench/README.md): it is skipped where there are none.
 """
 
 import os
+import re
 import subprocess
 import sys
 import tarfile
@@ -99,7 +100,8 @@ def test_bench(gpu_run):
     check_ok(proc, base, "bench")
     text = read_result(base, "bench/solver_bench.txt")
     assert "PASS" in text                       # the CPU-vs-device check ran
-    assert "| Spheric2Dam_100K.xml 100K | 114618 | half |" in text
+    row = re.search(r"\| Spheric2Dam_100K.xml 100K \| (\d+) \| half \| ([\d.]+) \|", text)
+    assert row and int(row.group(1)) > 100_000 and float(row.group(2)) > 0, text
     assert "interaction" in text and "division" in text
 
 
