@@ -1,0 +1,96 @@
+"""AWAS on a piston (physics/wave_awas.py): the controller fed with the free-surface elevation
+DualSPHysics 5.4.355 measured at its AWAS gauge reproduces the piston displacement that
+DualSPHysics computed from it, step by step (tests/data/dualsphysics/awas_flume, see
+SOURCE.md there); the options DualSPHysics would refuse or FlumeSPH does not implement stop
+with exit 2."""
+
+import math
+import os
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+
+from gencase.xmlread import parse_file
+from sphsolver.errors import InputError
+from sphsolver.io import MkBlock, XmlNode
+from sphsolver.physics import wave_awas as wa
+from sphsolver.physics import wave_paddle as wpad
+
+DATA = os.path.join(os.path.dirname(__file__), "..", "data", "dualsphysics", "awas_flume")
+PISTON_X0 = 0.01    # m, the front of the piston particles at dp 0.03 (Run.out "Piston position")
+
+
+def without(node, tag):
+    return XmlNode(tag=node.tag, attrib=node.attrib, line=node.line,
+                   children=[c for c in node.children if c.tag != tag])
+
+
+def piston_and_awas():
+    root = parse_file(os.path.join(DATA, "AwasFlume2D_Def.xml"))
+    paddles = root.find("execution").find("special").find("wavepaddles")
+    piston = paddles.find("piston")
+    case = SimpleNamespace(constants={"gravity": [0.0, 0.0, -9.81]},
+                           mk_blocks=[MkBlock(mk=11, type=1, begin=0, count=1, mkbound=1)])
+    node = XmlNode(tag=paddles.tag, attrib=paddles.attrib, line=paddles.line,
+                   children=[without(piston, "awas_zsurf")])
+    (paddle,) = wpad.parse_wavepaddles(node, case, {"TimeMax": 1.8, "TimeOut": 0.1})
+    # the drift correction of the case never acts here (|X| stays below its 0.035 m)
+    cfg = wa.parse_awas(without(piston.find("awas_zsurf"), "correction"), paddle, 0.03)
+    return paddle, cfg, piston.find("awas_zsurf")
+
+
+def dsph_steps():
+    """(t, X, eta_M, eta_T) per step of DualSPHysics's AWASFreeSurfStep_0000.csv: a row is
+    written at t + dt of the step [t, t + dt] with the elevations measured at t + dt and the
+    gauge position X0 + gaugex + X(t)."""
+    d = np.loadtxt(os.path.join(DATA, "AWASFreeSurfStep_0000.csv"), delimiter=";", skiprows=1)
+    stamp, xsurf, zsurf, ztarget = d[:, 0], d[:, 1], d[:, 2], d[:, 3]
+    return stamp, xsurf - 0.1 - PISTON_X0, zsurf, ztarget
+
+
+def test_config_as_dualsphysics_reports_it():
+    paddle, cfg, _ = piston_and_awas()
+    assert (cfg.start, cfg.swl, cfg.order, cfg.gauge_x) == (0.6, 0.3, 2, 0.1)
+    assert (cfg.gauge_zmin, cfg.gauge_zmax, cfg.gauge_dp) == (0.15, 0.45, 0.25)
+    # Run.out: "LimitAce: 1.519674 [m/s^2] (peak theoretical: 0.759837 [m/s^2])"
+    assert cfg.limit_ace * paddle.amplitude * paddle.omega ** 2 == pytest.approx(1.519674, abs=1e-6)
+
+
+def test_target_elevation_equals_dualsphysics():
+    paddle, cfg, _ = piston_and_awas()
+    stamp, x, _, ztarget = dsph_steps()
+    # row j: the step [stamp[j-1], stamp[j]] with the piston at x[j]
+    ours = np.array([wa.target_elevation(paddle, cfg, t, xx) for t, xx in zip(stamp[:-1], x[1:])])
+    assert np.max(np.abs(ours - ztarget[1:])) < 2e-9
+    # at t + dt instead of t: 1e-5 m off
+    late = np.array([wa.target_elevation(paddle, cfg, t, xx) for t, xx in zip(stamp[1:], x[1:])])
+    assert np.max(np.abs(late - ztarget[1:])) > 5e-6
+
+
+def test_piston_motion_follows_dualsphysics_step_by_step():
+    """The 1824 steps from 0.6 s to 1.2 s: from the generation state before the first AWAS
+    step, the controller fed with DualSPHysics's measured elevations keeps the piston within
+    2.5e-6 m of DualSPHysics's (1.8e-6 m; its positions are written in float32, 7e-9 m).
+    Taking U_I and eta_T at t + dt instead of t is 1.5e-4 m off, the elevation one step late
+    1.1e-4 m; no absorption (X = X_I) is more than 2 mm off."""
+    paddle, cfg, _ = piston_and_awas()
+    stamp, x, zsurf, _ = dsph_steps()
+    t0 = stamp[0] - (stamp[1] - stamp[0])
+    assert x[0] == pytest.approx(float(paddle.motion(t0)), abs=1e-8)   # still generating
+    state = wa.AwasState(position=x[1], velocity=wa.generation_velocity(paddle, stamp[0]))
+    err = []
+    for j in range(1, len(stamp) - 1):
+        dt = stamp[j] - stamp[j - 1]
+        state = wa.awas_step(paddle, cfg, state, stamp[j - 1], dt, zsurf[j])
+        err.append(state.position - x[j + 1])
+    err = np.abs(np.array(err))
+    assert err.max() < 2.5e-6, err.max()
+    free = np.abs(paddle.motion(stamp[:-1]) - x[1:])
+    assert free.max() > 2e-3
+
+
+def test_options_refused():
+    paddle, _, node = piston_and_awas()
+    with pytest.raises(InputError, match="drift correction"):
+        wa.parse_awas(node, paddle, 0.03)
