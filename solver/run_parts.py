@@ -136,11 +136,13 @@ class PartWriter:
         attrs = self._attributes(ictl, tctl)
         ft_attrs = sim.floating.part_attrs() if sim.floating is not None else {}
         attrs.update(ft_attrs)
+        wave_attrs = sim.waves.part_attrs() if sim.waves is not None else {}
+        attrs.update(wave_attrs)
         c2 = ictl.copy()
         c2[I_HALT] = 0
         c2[I_HALT_REASON] = 0
         c2[I_NLOG] = 0
-        rctl = {"ictl": c2, "tctl": tctl.copy(), **ft_attrs}
+        rctl = {"ictl": c2, "tctl": tctl.copy(), **ft_attrs, **wave_attrs}
         path = os.path.join(self.folder, part_name(self.index))
         self.written.append(path)
         snapshot_paths = list(self.written)

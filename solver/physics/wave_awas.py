@@ -38,8 +38,14 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+import numpy as np
+import warp as wp
+
 from ..errors import InputError
+from ..kernels import WENDLAND_ALPHA_2D, WENDLAND_ALPHA_3D
 from . import wave_theory as wt
+from .gauges import SWL, GaugeDev, measure
+from .wave_paddle import PaddleDev, paddle_state, value
 
 _OPTIONS = {"startawas", "swl", "elevation", "gaugex", "gaugey", "gaugezmin", "gaugezmax",
             "gaugedp", "coefmasslimit", "savedata", "limitace", "correction"}
@@ -70,7 +76,6 @@ class AwasState:
 
 def parse_awas(node, paddle, dp: float) -> AwasConfig:
     """The AwasConfig of an ``<awas_zsurf>`` XmlNode of a regular piston ``paddle``."""
-    from .wave_paddle import value
     for c in node.children:
         if c.tag.startswith("_"):
             continue
@@ -81,6 +86,10 @@ def parse_awas(node, paddle, dp: float) -> AwasConfig:
             raise InputError("<awas_zsurf><correction>: the AWAS drift correction is not "
                              "supported", line=c.line, valid="remove it (or rename it "
                              "<_correction>)")
+    if not np.allclose(paddle.direction, (1.0, 0.0, 0.0)) or paddle.duration > 0:
+        raise InputError("<awas_zsurf> needs a piston moving along x+ for the whole run",
+                         line=node.line, valid="<pistondir x=\"1\" y=\"0\" z=\"0\"/> and "
+                         "<duration value=\"0\"/>")
     ramp_end = paddle.start + paddle.ramp * paddle.period
     start = value(node, "startawas", default=ramp_end)
     if start < ramp_end - 1e-12:
@@ -112,10 +121,20 @@ def target_elevation(paddle, cfg: AwasConfig, t: float, position: float) -> floa
 
 
 def generation_velocity(paddle, t: float) -> float:
-    """U_I(t) [m/s], the rate of the generation displacement X_I(t) (after the ramp)."""
-    th = paddle.omega * (t - paddle.start) + paddle.phase
-    return paddle.omega * (paddle.amplitude * math.cos(th)
-                           + 2.0 * paddle.amplitude2 * math.cos(2.0 * th))
+    """U_I(t) = dX_I/dt [m/s] with the ramp (the rate :func:`wave_paddle.paddle_state` gives)."""
+    tau = t - paddle.start
+    if tau <= 0:
+        return 0.0
+    th = paddle.omega * tau + paddle.phase
+    f = paddle.amplitude * math.sin(th) + paddle.amplitude2 * math.sin(2.0 * th)
+    df = paddle.omega * (paddle.amplitude * math.cos(th)
+                         + 2.0 * paddle.amplitude2 * math.cos(2.0 * th))
+    if paddle.ramp <= 0:
+        return df
+    ramp_time = paddle.ramp * paddle.period
+    s = min(tau / ramp_time, 1.0)
+    r = s * s * (6.0 - 8.0 * s + 3.0 * s * s)
+    return 12.0 * s * (1.0 - s) ** 2 / ramp_time * f + r * df
 
 
 def awas_step(paddle, cfg: AwasConfig, state: AwasState, t: float, dt: float,
@@ -130,3 +149,194 @@ def awas_step(paddle, cfg: AwasConfig, state: AwasState, t: float, dt: float,
         ace = min(a_max, max(-a_max, (u_new - state.velocity) / dt))
         u_new = state.velocity + ace * dt
     return AwasState(position=state.position + u_new * dt, velocity=u_new)
+
+
+# ------------------------------------------------------------------- the device side
+@wp.struct
+class AwasDev:
+    paddle: int              # index in the paddles' array
+    start: wp.float64        # s
+    swl: wp.float64          # m
+    gauge_x: wp.float64      # m
+    x0: wp.float64           # m, front of the piston at rest
+    sqrt_g_d: wp.float64     # 1/s
+    ace_max: wp.float64      # m/s^2 (0: no limit)
+    k: wp.float64            # 1/m
+    eta1: wp.float64         # m, first-order elevation amplitude
+    eta2: wp.float64         # m, bound second harmonic (0: first-order target)
+
+
+@wp.kernel
+def place_gauges(awas: wp.array(dtype=AwasDev), state: wp.array(dtype=wp.vec4d),
+                 gauges: wp.array(dtype=GaugeDev)):
+    """The gauge line of each AWAS piston at x = X0 + gaugex + X(t)."""
+    k = wp.tid()
+    g = gauges[k]
+    a = awas[k]
+    g.point0 = wp.vec3d(a.x0 + a.gauge_x + state[k][0], g.point0[1], g.point0[2])
+    gauges[k] = g
+
+
+@wp.kernel
+def take_elevation(awas: wp.array(dtype=AwasDev), surface: wp.array(dtype=wp.vec3d),
+                   state: wp.array(dtype=wp.vec4d)):
+    """eta_M = surface z - swl into the state."""
+    k = wp.tid()
+    s = state[k]
+    state[k] = wp.vec4d(s[0], s[1], surface[k][2] - awas[k].swl, s[3])
+
+
+@wp.kernel
+def advance(paddles: wp.array(dtype=PaddleDev), awas: wp.array(dtype=AwasDev),
+            tctl: wp.array(dtype=wp.float64), ictl: wp.array(dtype=wp.int32),
+            state: wp.array(dtype=wp.vec4d), step: wp.array(dtype=wp.vec2d)):
+    """X(t + dt) and U(t + dt) of each AWAS piston (module docstring); step[k] = (dX, U)."""
+    k = wp.tid()
+    if ictl[1] != 0:
+        return
+    a = awas[k]
+    p = paddles[a.paddle]
+    t = tctl[0]
+    dt = tctl[1]
+    s = state[k]
+    two = wp.float64(2.0)
+    xn = s[0]
+    un = s[1]
+    if dt == wp.float64(0.0):       # the motion at the start time: velocity only
+        step[k] = wp.vec2d(wp.float64(0.0), un)
+        return
+    if t >= a.start:
+        th_t = p.omega * (t - p.start) - a.k * (s[0] + a.gauge_x) + p.phase
+        eta_t = a.eta1 * wp.cos(th_t) + a.eta2 * wp.cos(two * th_t)
+        th = p.omega * (t - p.start) + p.phase
+        ui = p.omega * (p.amp1 * wp.cos(th) + two * p.amp2 * wp.cos(two * th))
+        un = ui - a.sqrt_g_d * (s[2] - eta_t)
+        if a.ace_max > wp.float64(0.0):
+            ace = wp.min(a.ace_max, wp.max(-a.ace_max, (un - s[1]) / dt))
+            un = s[1] + ace * dt
+        xn = s[0] + un * dt
+    else:
+        b = paddle_state(p, t + dt)
+        xn = b[0]
+        un = b[1]
+    step[k] = wp.vec2d(xn - s[0], un)
+    state[k] = wp.vec4d(xn, un, s[2], s[3])
+
+
+class AwasPistons:
+    """The AWAS pistons of a case on a device: the state (X [m], U [m/s], eta_M [m], 0) per
+    piston, its gauges, and the step (dX [m], U [m/s]) the paddle kernel applies."""
+
+    def __init__(self, paddles: list, sim):
+        self.device = sim.device
+        self.index_of_paddle = {}
+        self.paddles = []
+        for k, p in enumerate(paddles):
+            if p.awas is not None:
+                self.index_of_paddle[k] = len(self.paddles)
+                self.paddles.append(p)
+        n = len(self.paddles)
+        self.x0 = np.zeros(n)
+        self.state = wp.zeros(n, dtype=wp.vec4d, device=self.device)
+        self.step = wp.zeros(n, dtype=wp.vec2d, device=self.device)
+        self.surface = wp.zeros(n, dtype=wp.vec3d, device=self.device)
+        self.h = sim.h
+        self.alpha = (WENDLAND_ALPHA_2D / sim.h ** 2 if sim.dim == 2
+                      else WENDLAND_ALPHA_3D / sim.h ** 3)
+        self.mass_fluid = sim.mass_fluid
+        self.dim, self.dp = sim.dim, sim.dp
+        self.zlimits = None
+        self.gauges = None
+        self.dev = None
+
+    def start(self, sim):
+        """X0 from the piston particles (or the part restarted from, ``sim.restart_attrs``)
+        and the initial state: X_I(t), U_I(t) at the start time t, or the part's."""
+        restart_attrs = sim.restart_attrs
+        t = float(sim.tctl.numpy()[0])
+        self.zlimits = (float(sim.pointmin[2]), float(sim.pointmax[2]))
+        if restart_attrs is not None:
+            if "awas_state" not in restart_attrs:
+                raise InputError("the part restarted from holds no AWAS state",
+                                 file=getattr(sim, "restart_path", None),
+                                 valid="a part written by a run with these AWAS pistons")
+            self.x0 = np.asarray(restart_attrs["awas_x0"], np.float64)
+            state = np.asarray(restart_attrs["awas_state"], np.float64).reshape(-1, 4)
+        else:
+            n = sim.n()
+            pos, mk = sim.p.pos[:n].numpy(), sim.p.mk[:n].numpy()
+            state = np.zeros((len(self.paddles), 4))
+            for k, p in enumerate(self.paddles):
+                self.x0[k] = float(pos[mk == p.mk, 0].max())
+                state[k, :2] = (float(p.motion(t)), generation_velocity(p, t))
+        self.state.assign(state)
+        self._build(sim)
+
+    def _build(self, sim):
+        devs, gdevs = [], []
+        for k, p in enumerate(self.paddles):
+            c = p.awas
+            d = AwasDev()
+            d.paddle = next(i for i, q in self.index_of_paddle.items() if q == k)
+            d.start, d.swl, d.gauge_x, d.x0 = c.start, c.swl, c.gauge_x, float(self.x0[k])
+            d.sqrt_g_d = math.sqrt(p.gravity / p.depth)
+            d.ace_max = c.limit_ace * p.amplitude * p.omega ** 2
+            d.k = p.k
+            d.eta1 = 0.5 * p.height
+            d.eta2 = wt.stokes2_elevation_amplitude(p.height, p.k, p.depth) if c.order == 2 else 0.0
+            devs.append(d)
+            zmin = self.zlimits[0] if c.gauge_zmin is None else c.gauge_zmin
+            zmax = self.zlimits[1] if c.gauge_zmax is None else c.gauge_zmax
+            spacing = c.gauge_dp * self.dp
+            npoints = max(int((zmax - zmin) / spacing), 1)
+            if (zmax - zmin) - spacing * npoints >= 0.1 * spacing:
+                npoints += 1
+            g = GaugeDev()
+            g.kind = SWL
+            g.point0 = wp.vec3d(0.0, c.gauge_y, zmin)
+            g.step = wp.vec3d(0.0, 0.0, (zmax - zmin) / npoints)
+            g.npoints = npoints + 1
+            g.mass_limit = float(np.float32(self.mass_fluid * (0.4 if self.dim == 2 else 0.5)))
+            g.height = 0.0
+            g.dist_limit = 0.0
+            gdevs.append(g)
+        self.dev = wp.array(devs, dtype=AwasDev, device=self.device)
+        self.gauges = wp.array(gdevs, dtype=GaugeDev, device=self.device)
+
+    def measure(self, sim):
+        """eta_M of the fluid after the particle update, the pistons still at X(t)."""
+        if self.dev is None:
+            self.start(sim)
+        n = len(self.paddles)
+        wp.launch(place_gauges, dim=n, inputs=[self.dev, self.state, self.gauges],
+                  device=self.device)
+        wp.launch(measure, dim=n,
+                  inputs=[self.gauges, sim.grid, sim.ictl, sim.p.pos, sim.p.vel, sim.p.rho,
+                          sim.p.type, float(self.h), float(self.alpha), float(self.mass_fluid),
+                          self.zlimits[0], self.surface], device=self.device)
+        wp.launch(take_elevation, dim=n, inputs=[self.dev, self.surface, self.state],
+                  device=self.device)
+
+    def advance(self, sim, paddles_dev):
+        """The step of the pistons over [t, t + dt] (the first call, from the motion at the
+        start time with dt = 0, sets up the state)."""
+        if self.dev is None:
+            self.start(sim)
+        wp.launch(advance, dim=len(self.paddles),
+                  inputs=[paddles_dev, self.dev, sim.tctl, sim.ictl, self.state, self.step],
+                  device=self.device)
+
+    def part_attrs(self) -> dict:
+        """The restart state: ``awas_state`` (P, 4) and ``awas_x0`` (P,) [m]."""
+        return {"awas_state": self.state.numpy().astype(np.float64),
+                "awas_x0": self.x0.copy()}
+
+    def describe(self) -> list:
+        out = []
+        for k, p in enumerate(self.paddles):
+            c = p.awas
+            out.append(f"  AWAS (mkbound {p.mkbound}): start {c.start:g} s, swl {c.swl:g} m, "
+                       f"target order {c.order}, gauge at piston + {c.gauge_x:g} m "
+                       f"(X0 {self.x0[k]:g} m), limitace {c.limit_ace:g}")
+        return out
+

@@ -28,7 +28,10 @@ row of zeros at t = 0 when start > 0), ``periods`` x T of time (default TimeMax)
 T / ``periodsteps`` (default TimeOut); the theoretical values are 0
 outside [start, end] (end: min(start + duration, TimeMax), or TimeMax without a duration).
 
-Not supported (exit 2 naming the option): ``usefiledata``, AWAS (``awas_zsurf``), second
+A piston with ``<awas_zsurf>`` is moved by :mod:`wave_awas` (active absorption): the
+displacement over a step and the velocity come from its device state.
+
+Not supported (exit 2 naming the option): ``usefiledata``, AWAS on flaps, second
 order on flaps, the spectrum and focused paddles (``piston_spectrum``, ``flap_spectrum``,
 ``piston_focused``), solitary waves and any other element.
 """
@@ -50,7 +53,7 @@ PISTON, FLAP = 0, 1
 
 _COMMON = {"mkbound", "start", "duration", "depth", "waveheight", "waveperiod", "gainstroke",
            "phase", "ramp", "savemotion", "waveorder"}
-_ALLOWED = {"piston": _COMMON | {"pistondir"},
+_ALLOWED = {"piston": _COMMON | {"pistondir", "awas_zsurf"},
             "flap": _COMMON | {"variabledraft", "flapaxis0", "flapaxis1"}}
 _NOT_SUPPORTED = {"usefiledata": "paddle motion from a file (<usefiledata>)",
                   "awas_zsurf": "active wave absorption (<awas_zsurf>)"}
@@ -136,6 +139,7 @@ class RegularPaddle:
     axis1: np.ndarray            # (3,) m
     draft: float                 # m, flap hinge height above the bottom
     savemotion: list = field(default_factory=list)
+    awas: object = None          # wave_awas.AwasConfig of a piston with AWAS
 
     @property
     def omega(self) -> float:
@@ -176,10 +180,12 @@ class RegularPaddle:
         return tuple(np.where(inside, v, 0.0) for v in out)
 
 
-def _paddle(node, kind, mk_of_bound, prm, gravity):
+def _paddle(node, kind, mk_of_bound, prm, gravity, dp):
     allowed = _ALLOWED[node.tag]
     for c in node.children:
         if c.tag.startswith("_"):
+            continue
+        if c.tag == "awas_zsurf" and kind == PISTON:
             continue
         if c.tag in _NOT_SUPPORTED and is_active(c):
             raise InputError(f"<{node.tag}><{c.tag}>: {_NOT_SUPPORTED[c.tag]} is not supported",
@@ -244,6 +250,10 @@ def _paddle(node, kind, mk_of_bound, prm, gravity):
             duration=float(periods) * period if periods is not None else tmax,
             dt=period / float(steps) if steps is not None else float(prm["TimeOut"]),
             xpos=float(sm.get("xpos", 0.0)), zpos=None if z is None else float(z)))
+    awas = node.find("awas_zsurf") if kind == PISTON else None
+    if awas is not None and is_active(awas):
+        from .wave_awas import parse_awas
+        paddle.awas = parse_awas(awas, paddle, dp)
     return paddle
 
 
@@ -265,7 +275,7 @@ def parse_wavepaddles(node, case, prm) -> list:
             raise InputError(f"<wavepaddles><{c.tag}> is not a known paddle", line=c.line,
                              valid="<piston> or <flap>")
         paddles.append(_paddle(c, PISTON if c.tag == "piston" else FLAP, mk_of_bound, prm,
-                               gravity))
+                               gravity, float(case.constants.get("dp", 0.0))))
     seen = set()
     for p in paddles:
         if p.mkbound in seen:
@@ -353,6 +363,7 @@ class PaddleDev:
     direction: wp.vec3d      # piston direction (unit)
     axis0: wp.vec3d          # flap axis points
     axis1: wp.vec3d
+    awas: int                # index of its AWAS state (-1: none)
 
 
 @wp.func
@@ -389,9 +400,11 @@ def paddle_state(p: PaddleDev, t: wp.float64) -> wp.vec2d:
 @wp.kernel
 def move_paddles(paddles: wp.array(dtype=PaddleDev), mk_to_paddle: wp.array(dtype=wp.int32),
                  tctl: wp.array(dtype=wp.float64), ictl: wp.array(dtype=wp.int32),
+                 awas_step: wp.array(dtype=wp.vec2d),
                  pos: wp.array(dtype=wp.vec3d), vel: wp.array(dtype=wp.vec3),
                  ptype: wp.array(dtype=wp.uint8), mk: wp.array(dtype=wp.uint16)):
-    """Moves the paddle particles over [t, t + dt] (t = tctl[0], dt = tctl[1])."""
+    """Moves the paddle particles over [t, t + dt] (t = tctl[0], dt = tctl[1]); an AWAS
+    piston by awas_step[.] = (X(t + dt) - X(t), U(t + dt))."""
     i = wp.tid()
     if ictl[1] != 0 or i >= ictl[0] or ptype[i] != wp.uint8(1):
         return
@@ -399,6 +412,11 @@ def move_paddles(paddles: wp.array(dtype=PaddleDev), mk_to_paddle: wp.array(dtyp
     if k < 0:
         return
     p = paddles[k]
+    if p.awas >= 0:
+        st = awas_step[p.awas]
+        pos[i] = pos[i] + p.direction * st[0]
+        vel[i] = wp.vec3(p.direction * st[1])
+        return
     t = tctl[0]
     a = paddle_state(p, t)
     b = paddle_state(p, t + tctl[1])
@@ -414,13 +432,16 @@ def move_paddles(paddles: wp.array(dtype=PaddleDev), mk_to_paddle: wp.array(dtyp
 
 
 class WavePaddles:
-    """The paddles of a case on a device; ``launch`` moves their particles."""
+    """The paddles of a case on a device; ``launch`` moves their particles (after
+    ``awas.advance`` when pistons absorb)."""
 
-    def __init__(self, paddles: list, device):
+    def __init__(self, paddles: list, device, awas=None):
         self.paddles = paddles
         self.device = device
+        self.awas = awas
         table = np.full(65536, -1, np.int32)
         devs = []
+        awas_index = awas.index_of_paddle if awas is not None else {}
         for k, p in enumerate(paddles):
             table[p.mk] = k
             d = PaddleDev()
@@ -435,11 +456,18 @@ class WavePaddles:
             d.direction = wp.vec3d(*p.direction)
             d.axis0 = wp.vec3d(*p.axis0)
             d.axis1 = wp.vec3d(*p.axis1)
+            d.awas = awas_index.get(k, -1)
             devs.append(d)
         self.table = wp.array(table, dtype=wp.int32, device=device)
         self.dev = wp.array(devs, dtype=PaddleDev, device=device)
+        self._no_awas = wp.zeros(1, dtype=wp.vec2d, device=device)
 
     def launch(self, sim):
+        if self.awas is not None:
+            self.awas.advance(sim, self.dev)
+            step = self.awas.step
+        else:
+            step = self._no_awas
         wp.launch(move_paddles, dim=sim.capacity,
-                  inputs=[self.dev, self.table, sim.tctl, sim.ictl, sim.p.pos, sim.p.vel,
-                          sim.p.type, sim.p.mk], device=self.device)
+                  inputs=[self.dev, self.table, sim.tctl, sim.ictl, step, sim.p.pos,
+                          sim.p.vel, sim.p.type, sim.p.mk], device=self.device)

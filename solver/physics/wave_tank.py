@@ -15,6 +15,7 @@ from ..errors import InputError
 from ..state import T_T
 from .damping import Damping, parse_damping
 from .gauges import Gauges, parse_gauges
+from .wave_awas import AwasPistons
 from .wave_paddle import WavePaddles, describe, parse_wavepaddles, write_savemotion
 
 BLOCKS = ("wavepaddles", "damping", "gauges")
@@ -36,7 +37,9 @@ class WaveTank:
                 raise
             raise InputError(exc.what, file=case.constants.get("source_xml"), line=exc.line,
                              valid=exc.valid) from None
-        self.paddles = WavePaddles(paddles, sim.device) if paddles else None
+        self.awas = (AwasPistons(paddles, sim) if any(p.awas is not None for p in paddles)
+                     else None)
+        self.paddles = WavePaddles(paddles, sim.device, self.awas) if paddles else None
         self.damping = Damping(zones, sim.device) if zones else None
         self.gauge_list = gauges
         self.gauges = None
@@ -65,6 +68,8 @@ class WaveTank:
     def after_update(self, sim):
         if self.damping is not None:
             self.damping.launch(sim)
+        if self.awas is not None:       # DualSPHysics's gauges between ComputeStep and RunMotion
+            self.awas.measure(sim)
 
     def after_motion(self, sim):
         if self.paddles is not None:
@@ -75,12 +80,18 @@ class WaveTank:
             self.gauges.after_step(sim, float(sim.tctl.numpy()[T_T]))
             self.gauges.flush()
 
+    def part_attrs(self) -> dict:
+        """What a part must hold for a restart (the AWAS state)."""
+        return self.awas.part_attrs() if self.awas is not None else {}
+
     def describe(self) -> list:
         lines = []
         if self.paddles is not None:
             for k, p in enumerate(self.paddles.paddles):
                 lines.append(f"Wave paddle {k} (mkbound {p.mkbound}, mk {p.mk}):")
                 lines += ["  " + s for s in describe(p)]
+            if self.awas is not None:
+                lines += self.awas.describe()
         if self.damping is not None:
             lines += self.damping.describe()
         if self.gauges is not None:

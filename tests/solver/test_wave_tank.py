@@ -294,27 +294,39 @@ def test_gauge_unsupported_options_name_them(xml, word):
 
 def test_generic_wave_tank_example(tmp_path):
     """DualSPHysics's others/Variables GenericWaveTank.xml (second-order piston with AWAS and a
-    damping zone): gencase builds GenCase's particle count; sphsolver stops with exit 2 naming
-    <awas_zsurf> and its line; with AWAS off its paddle and damping zone are read."""
+    damping zone): gencase builds GenCase's particle count; at dp 0.1 sphsolver runs it (25
+    steps), with the AWAS gauge 5 dp in front of the piston's front (X0) and the piston
+    following X_I(t) before startawas."""
     from sphsolver.cli import main as solver_main
     xml = os.path.join(os.path.dirname(__file__), "..", "data", "dualsphysics", "examples",
                        "others__Variables", "GenericWaveTank.xml")
-    assert gencase_main([xml, str(tmp_path), "--quiet"]) == 0
-    case = read_case(tmp_path / "GenericWaveTank.h5")
-    assert case.particles["pos"].shape[0] == 102780
-    assert solver_main([str(tmp_path), "--device", "cpu", "--quiet"]) == 2
-    log = open(tmp_path / "Run.out").read()
-    assert "awas_zsurf" in log and "GenericWaveTank" in log
-    piston = case.blocks["wavepaddles"].find("piston")
-    piston.find("awas_zsurf").attrib["active"] = "false"
+    assert gencase_main([xml, str(tmp_path / "full"), "--quiet"]) == 0
+    assert read_case(tmp_path / "full" / "GenericWaveTank.h5").particles["pos"].shape[0] == 102780
+    out = tmp_path / "coarse"
+    assert gencase_main([xml, str(out), "--dp", "0.1", "--quiet"]) == 0
+    assert solver_main([str(out), "--device", "cpu", "--quiet", "--tmax", "0.01",
+                        "--tout", "0.005"]) == 0
+    case = read_case(out / "GenericWaveTank.h5")
     (p,) = wpad.parse_wavepaddles(case.blocks["wavepaddles"], case, {"TimeMax": 10.0,
                                                                       "TimeOut": 0.05})
     assert p.order == 2 and p.amplitude2 != 0.0 and p.depth == pytest.approx(2.6)
+    assert p.awas is not None and p.awas.start == 2.0 and p.awas.gauge_x == pytest.approx(0.5)
     assert len(dmp.parse_damping(case.blocks["damping"])) == 1
+    log = open(out / "Run.out").read()
+    assert "AWAS (mkbound 2): start 2 s" in log
+    parts = list_parts(out / "data")
+    first, _ = read_part(parts[0])
+    last, attrs = read_part(parts[-1])
+    piston = np.isin(last["idp"], first["idp"][first["mk"] == p.mk])
+    start = np.isin(first["idp"], last["idp"][piston])
+    moved = last["pos"][piston, 0] - first["pos"][start, 0]
+    assert np.allclose(moved, float(p.motion(attrs["time"])), atol=1e-6)
 
 
 def test_wave_kernels_compile_for_cuda():
     from test_cuda_compile import _compile
     wp.init()
-    for m in (wpad.move_paddles.module, dmp.apply_damping.module, gau.measure.module):
+    from sphsolver.physics import wave_awas as wa
+    for m in (wpad.move_paddles.module, dmp.apply_damping.module, gau.measure.module,
+              wa.advance.module):
         assert _compile(m)
