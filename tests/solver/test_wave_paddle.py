@@ -97,7 +97,7 @@ def _node(tag, extra):
 
 
 @pytest.mark.parametrize("tag,extra,word", [
-    ("piston", [XmlNode("awas_zsurf", {}, line=9)], "awas_zsurf"),
+    ("flap", [XmlNode("awas_zsurf", {}, line=9)], "awas_zsurf"),
     ("piston", [XmlNode("usefiledata", {"file": "x.csv"}, line=9)], "usefiledata"),
     ("piston", [XmlNode("wavedir", {"value": "1"}, line=9)], "wavedir"),
     ("flap", [XmlNode("waveorder", {"value": "2"})], "waveorder"),

@@ -1,0 +1,85 @@
+"""A 2-D piston flume with AWAS against DualSPHysics 5.4.355 on the same XML
+(``tests/data/dualsphysics/awas_flume``, see SOURCE.md there; its drift correction, which
+FlumeSPH refuses, is switched off here: it never acts in this run, |X| staying below its
+0.035 m threshold).  Over 0.6 s to 1.0 s the absorption moves the piston by up to 2.6 mm
+away from the generation motion X_I(t); FlumeSPH's X - X_I stays within 1.5e-4 m of
+DualSPHysics's (the two SPH solutions measure slightly different elevations at the gauge):
+no absorption is 2.6 mm off, a wrong sign 5 mm.  A restart with --stable from the part at
+0.8 s continues the run bitwise (the AWAS state travels in the part)."""
+
+import os
+import sys
+
+import numpy as np
+import pytest
+
+from gencase.cli import main as gencase_main
+from sphsolver.io import list_parts, read_case, read_part
+from sphsolver.run import run_case
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "solver"))
+from test_wave_awas import DATA, PISTON_X0, piston_and_awas  # noqa: E402
+
+pytestmark = pytest.mark.validation
+TMAX = 1.0
+
+
+@pytest.fixture(scope="module")
+def flume(tmp_path_factory):
+    root = tmp_path_factory.mktemp("awas")
+    xml = root / "AwasFlume2D_Def.xml"
+    text = open(os.path.join(DATA, "AwasFlume2D_Def.xml")).read()
+    xml.write_text(text.replace("<correction ", "<_correction "))
+    out = root / "run"
+    assert gencase_main([str(xml), str(out), "--dp", "0.03", "--quiet"]) == 0
+    case = read_case(out / "AwasFlume2D.h5")
+    code, _ = run_case(out, case, "cpu", {}, stable=True, quiet=True, tmax=TMAX)
+    assert code == 0
+    return root, case
+
+
+def _piston_x(part, piston_ids):
+    a, attrs = read_part(part)
+    return attrs["time"], float(a["pos"][np.isin(a["idp"], piston_ids), 0].max()) - PISTON_X0
+
+
+def test_absorption_motion_close_to_dualsphysics(flume):
+    root, _ = flume
+    paddle, _, _ = piston_and_awas()
+    parts = list_parts(root / "run" / "data")
+    first, _ = read_part(parts[0])
+    piston_ids = first["idp"][first["type"] == 1]
+    # AWASData.csv: Timestep, dt, x(t), u(t), z(t), x(t + dt) (x = X0 + X), every 0.1 s
+    ref = np.genfromtxt(os.path.join(DATA, "AWASData.csv"), delimiter=";", skip_header=1,
+                        usecols=range(7))
+    t_ref = ref[:, 0] + ref[:, 1]
+    corr_ref = ref[:, 5] - PISTON_X0 - paddle.motion(t_ref)
+    checked = 0
+    for part in parts:
+        t, x = _piston_x(part, piston_ids)
+        if t < 0.65:
+            continue
+        j = int(np.argmin(np.abs(t_ref - t)))
+        assert abs(t_ref[j] - t) < 5e-4
+        ours = x - float(paddle.motion(t))
+        assert abs(ours - corr_ref[j]) < 1.5e-4, (t, ours, corr_ref[j])
+        checked += 1
+    assert checked == 4
+    assert np.max(np.abs(corr_ref[t_ref < TMAX + 0.01])) > 2.5e-3
+
+
+def test_restart_continues_bitwise(flume):
+    root, case = flume
+    parts = list_parts(root / "run" / "data")
+    t_restart = read_part(parts[8])[1]["time"]
+    assert 0.79 < t_restart < 0.81
+    out = root / "restart"
+    code, _ = run_case(out, case, "cpu", {}, stable=True, quiet=True, restart=parts[8],
+                       tmax=TMAX)
+    assert code == 0
+    a, attrs_a = read_part(parts[-1])
+    b, attrs_b = read_part(list_parts(out / "data")[-1])
+    assert attrs_a["time"] == attrs_b["time"]
+    for key in ("pos", "vel", "rho", "idp"):
+        assert np.array_equal(a[key], b[key]), key
+    assert np.array_equal(attrs_a["awas_state"], attrs_b["awas_state"])
