@@ -19,18 +19,19 @@ and the paddle velocity and position over a step [t, t + dt] are
     X(t + dt) = X(t) + U_C(t + dt) dt                                   [m]
 where U_R is taken from eta_M of the fluid at t + dt (measured after the particle update and
 before the motion, with the piston still at X(t), as DualSPHysics's gauge system between
-ComputeStep and RunMotion) and eta_T at (t, X(t)).
-with the acceleration (U_C(t + dt) - U_C(t)) / dt limited to +-``limitace`` * A omega^2
-(A omega^2: the peak acceleration of the generation motion, A its amplitude) when
-``limitace`` > 0.  For steps starting before ``startawas`` (default start + ramp * T; an
+ComputeStep and RunMotion) and eta_T at (t, X(t)), with the acceleration
+(U_C(t + dt) - U_C(t)) / dt limited to +-``limitace`` * A omega^2 (A omega^2: the peak
+acceleration of the generation motion, A its amplitude) when ``limitace`` > 0.  For steps starting before ``startawas`` (default start + ramp * T; an
 earlier value is an error) the piston follows the generation motion X_I(t).  These
 conventions reproduce DualSPHysics 5.4.355's per-step AWAS output (AWASFreeSurfStep_*.csv,
 savedata 3) to 2e-6 m over 1800 steps (tests/solver/test_wave_awas.py).
 
+``savedata`` (DualSPHysics's CSV files of the AWAS series) is read and not written.
 Not implemented: the drift correction (``<correction coefstroke= coefperiod= powerfunc=>``,
 which pushes the piston back to its mean position with a power function); it is refused
-(exit 2) rather than left out silently.  The state (:class:`AwasState`) is what a restart
-must carry.
+(exit 2) rather than left out silently.  The state per piston, (X, U_C, eta_M) (host:
+:class:`AwasState`; device: :class:`AwasPistons`), and X0 are written in each part and
+restored by a restart, so a ``--stable`` restart continues bitwise.  Units SI.
 """
 
 from __future__ import annotations
@@ -64,6 +65,8 @@ class AwasConfig:
     gauge_zmax: float | None   # m
     gauge_dp: float       # -, the gauge's point spacing over dp
     limit_ace: float      # -, factor on the peak generation acceleration (0: no limit)
+    coef_mass_limit: float | None   # -, gauge mass limit over the fluid particle mass
+                                    #    (None: 0.4 in 2-D, 0.5 in 3-D)
 
 
 @dataclass
@@ -108,7 +111,9 @@ def parse_awas(node, paddle, dp: float) -> AwasConfig:
         gauge_zmin=None if zmin is None else value(node, "gaugezmin"),
         gauge_zmax=None if zmax is None else value(node, "gaugezmax"),
         gauge_dp=value(node, "gaugedp", default=0.1),
-        limit_ace=value(node, "limitace", default=2.0))
+        limit_ace=value(node, "limitace", default=2.0),
+        coef_mass_limit=(value(node, "coefmasslimit") if node.find("coefmasslimit") is not None
+                         else None))
 
 
 def target_elevation(paddle, cfg: AwasConfig, t: float, position: float) -> float:
@@ -296,7 +301,10 @@ class AwasPistons:
             g.point0 = wp.vec3d(0.0, c.gauge_y, zmin)
             g.step = wp.vec3d(0.0, 0.0, (zmax - zmin) / npoints)
             g.npoints = npoints + 1
-            g.mass_limit = float(np.float32(self.mass_fluid * (0.4 if self.dim == 2 else 0.5)))
+            coef = c.coef_mass_limit
+            if coef is None:
+                coef = 0.4 if self.dim == 2 else 0.5
+            g.mass_limit = float(np.float32(self.mass_fluid * coef))
             g.height = 0.0
             g.dist_limit = 0.0
             gdevs.append(g)

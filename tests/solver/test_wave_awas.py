@@ -4,7 +4,6 @@ DualSPHysics computed from it, step by step (tests/data/dualsphysics/awas_flume,
 SOURCE.md there); the options DualSPHysics would refuse or FlumeSPH does not implement stop
 with exit 2."""
 
-import math
 import os
 from types import SimpleNamespace
 
