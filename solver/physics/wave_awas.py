@@ -27,9 +27,13 @@ conventions reproduce DualSPHysics 5.4.355's per-step AWAS output (AWASFreeSurfS
 savedata 3) to 2e-6 m over 1800 steps (tests/solver/test_wave_awas.py).
 
 ``savedata`` (DualSPHysics's CSV files of the AWAS series) is read and not written.
-Not implemented: the drift correction (``<correction coefstroke= coefperiod= powerfunc=>``,
-which pushes the piston back to its mean position with a power function); it is refused
-(exit 2) rather than left out silently.  The state per piston, (X, U_C, eta_M) (host:
+Drift correction (``<correction coefstroke= coefperiod= powerfunc=>``): when a step ends
+with |X(t + dt)| > ``coefstroke`` * A and none is in progress, one starts at t0 = t with
+D = -X(t + dt) (and already acts in that step): for T_c = ``coefperiod`` * T the paddle
+velocity before the acceleration limit gets
+    dX_D/dt = D p (1 - s)^(p - 1) / T_c,   s = (t - t0) / T_c,   p = ``powerfunc``
+(X_D = D (1 - (1 - s)^p) brings the piston back by D).  Reproduced on DualSPHysics's
+per-step output with a correction of 20 mm to 1.6e-5 m.  The state per piston, (X, U_C, eta_M) (host:
 :class:`AwasState`; device: :class:`AwasPistons`), and X0 are written in each part and
 restored by a restart, so a ``--stable`` restart continues bitwise.  Units SI.
 """
@@ -46,7 +50,7 @@ from ..errors import InputError
 from ..kernels import WENDLAND_ALPHA_2D, WENDLAND_ALPHA_3D
 from . import wave_theory as wt
 from .gauges import SWL, GaugeDev, measure
-from .wave_paddle import PaddleDev, paddle_state, value
+from .wave_paddle import PaddleDev, is_active, paddle_state, value
 
 _OPTIONS = {"startawas", "swl", "elevation", "gaugex", "gaugey", "gaugezmin", "gaugezmax",
             "gaugedp", "coefmasslimit", "savedata", "limitace", "correction"}
@@ -67,6 +71,9 @@ class AwasConfig:
     limit_ace: float      # -, factor on the peak generation acceleration (0: no limit)
     coef_mass_limit: float | None   # -, gauge mass limit over the fluid particle mass
                                     #    (None: 0.4 in 2-D, 0.5 in 3-D)
+    drift_stroke: float = 0.0       # m, |X| that starts a drift correction (0: none)
+    drift_time: float = 0.0         # s, its duration T_c
+    drift_power: float = 1.0        # -, its power p
 
 
 @dataclass
@@ -75,6 +82,8 @@ class AwasState:
 
     position: float       # m, paddle displacement X(t)
     velocity: float       # m/s, paddle velocity U_C(t)
+    drift_start: float = 0.0    # s, start t0 of the drift correction in progress
+    drift_shift: float = 0.0    # m, its total displacement D (0: none in progress)
 
 
 def parse_awas(node, paddle, dp: float) -> AwasConfig:
@@ -85,10 +94,6 @@ def parse_awas(node, paddle, dp: float) -> AwasConfig:
         if c.tag not in _OPTIONS:
             raise InputError(f"<awas_zsurf><{c.tag}> is not a known option", line=c.line,
                              valid="options: " + ", ".join(sorted(_OPTIONS)))
-        if c.tag == "correction":
-            raise InputError("<awas_zsurf><correction>: the AWAS drift correction is not "
-                             "supported", line=c.line, valid="remove it (or rename it "
-                             "<_correction>)")
     if not np.allclose(paddle.direction, (1.0, 0.0, 0.0)) or paddle.duration > 0:
         raise InputError("<awas_zsurf> needs a piston moving along x+ for the whole run",
                          line=node.line, valid="<pistondir x=\"1\" y=\"0\" z=\"0\"/> and "
@@ -102,6 +107,19 @@ def parse_awas(node, paddle, dp: float) -> AwasConfig:
     if order not in (1, 2):
         raise InputError(f"<awas_zsurf><elevation value=\"{order}\"> is not 1 or 2",
                          line=node.line, valid="1 (first order) or 2 (second order)")
+    drift = {"drift_stroke": 0.0, "drift_time": 0.0, "drift_power": 1.0}
+    corr = node.find("correction")
+    if corr is not None and is_active(corr):
+        coef = value(node, "correction", "coefstroke", what="a factor > 1 on the amplitude")
+        periods = value(node, "correction", "coefperiod", what="a number of periods > 0")
+        power = value(node, "correction", "powerfunc", what="a power >= 1")
+        if not (coef > 1 and periods > 0 and power >= 1):
+            raise InputError(f"<awas_zsurf><correction coefstroke=\"{coef:g}\" coefperiod="
+                             f"\"{periods:g}\" powerfunc=\"{power:g}\"> is out of range",
+                             line=corr.line, valid="coefstroke > 1, coefperiod > 0, "
+                             "powerfunc >= 1")
+        drift = {"drift_stroke": coef * paddle.amplitude, "drift_time": periods * paddle.period,
+                 "drift_power": power}
     zmin = node.find("gaugezmin")
     zmax = node.find("gaugezmax")
     return AwasConfig(
@@ -113,7 +131,7 @@ def parse_awas(node, paddle, dp: float) -> AwasConfig:
         gauge_dp=value(node, "gaugedp", default=0.1),
         limit_ace=value(node, "limitace", default=2.0),
         coef_mass_limit=(value(node, "coefmasslimit") if node.find("coefmasslimit") is not None
-                         else None))
+                         else None), **drift)
 
 
 def target_elevation(paddle, cfg: AwasConfig, t: float, position: float) -> float:
@@ -142,18 +160,38 @@ def generation_velocity(paddle, t: float) -> float:
     return 12.0 * s * (1.0 - s) ** 2 / ramp_time * f + r * df
 
 
+def _drift_velocity(cfg: AwasConfig, t: float, t0: float, shift: float) -> float:
+    """dX_D/dt [m/s] of the drift correction X_D = D (1 - (1 - s)^p), s = (t - t0) / T_c."""
+    s = (t - t0) / cfg.drift_time
+    if shift == 0.0 or s >= 1.0:
+        return 0.0
+    return shift * cfg.drift_power * (1.0 - s) ** (cfg.drift_power - 1.0) / cfg.drift_time
+
+
 def awas_step(paddle, cfg: AwasConfig, state: AwasState, t: float, dt: float,
               eta_measured: float) -> AwasState:
     """The state at t + dt [s] from the state at t and the elevation eta_M [m] measured at
     the gauge after the particle update of the step (t >= cfg.start)."""
     eta_target = target_elevation(paddle, cfg, t, state.position)
     u_reflected = math.sqrt(paddle.gravity / paddle.depth) * (eta_measured - eta_target)
-    u_new = generation_velocity(paddle, t) - u_reflected
-    if cfg.limit_ace > 0:
-        a_max = cfg.limit_ace * paddle.amplitude * paddle.omega ** 2
-        ace = min(a_max, max(-a_max, (u_new - state.velocity) / dt))
-        u_new = state.velocity + ace * dt
-    return AwasState(position=state.position + u_new * dt, velocity=u_new)
+    u_absorb = generation_velocity(paddle, t) - u_reflected
+    a_max = cfg.limit_ace * paddle.amplitude * paddle.omega ** 2
+
+    def limited(u):
+        if cfg.limit_ace <= 0:
+            return u
+        return state.velocity + min(a_max, max(-a_max, (u - state.velocity) / dt)) * dt
+
+    t0, shift = state.drift_start, state.drift_shift
+    if shift != 0.0 and t >= t0 + cfg.drift_time:
+        shift = 0.0
+    u_new = limited(u_absorb + _drift_velocity(cfg, t, t0, shift))
+    x_new = state.position + u_new * dt
+    if shift == 0.0 and cfg.drift_stroke > 0 and abs(x_new) > cfg.drift_stroke:
+        t0, shift = t, -x_new
+        u_new = limited(u_absorb + _drift_velocity(cfg, t, t0, shift))
+        x_new = state.position + u_new * dt
+    return AwasState(position=x_new, velocity=u_new, drift_start=t0, drift_shift=shift)
 
 
 # ------------------------------------------------------------------- the device side
@@ -169,10 +207,13 @@ class AwasDev:
     k: wp.float64            # 1/m
     eta1: wp.float64         # m, first-order elevation amplitude
     eta2: wp.float64         # m, bound second harmonic (0: first-order target)
+    drift_stroke: wp.float64     # m (0: no drift correction)
+    drift_time: wp.float64       # s
+    drift_power: wp.float64      # -
 
 
 @wp.kernel
-def place_gauges(awas: wp.array(dtype=AwasDev), state: wp.array(dtype=wp.vec4d),
+def place_gauges(awas: wp.array(dtype=AwasDev), state: wp.array(dtype=wp.spatial_vectord),
                  gauges: wp.array(dtype=GaugeDev)):
     """The gauge line of each AWAS piston at x = X0 + gaugex + X(t)."""
     k = wp.tid()
@@ -184,18 +225,38 @@ def place_gauges(awas: wp.array(dtype=AwasDev), state: wp.array(dtype=wp.vec4d),
 
 @wp.kernel
 def take_elevation(awas: wp.array(dtype=AwasDev), surface: wp.array(dtype=wp.vec3d),
-                   state: wp.array(dtype=wp.vec4d)):
+                   state: wp.array(dtype=wp.spatial_vectord)):
     """eta_M = surface z - swl into the state."""
     k = wp.tid()
     s = state[k]
-    state[k] = wp.vec4d(s[0], s[1], surface[k][2] - awas[k].swl, s[3])
+    s[2] = surface[k][2] - awas[k].swl
+    state[k] = s
+
+
+@wp.func
+def _drift_rate(a: AwasDev, t: wp.float64, t0: wp.float64, shift: wp.float64) -> wp.float64:
+    """dX_D/dt of the drift correction in progress (:func:`_drift_velocity`)."""
+    zero = wp.float64(0.0)
+    s = (t - t0) / a.drift_time
+    if shift == zero or s >= wp.float64(1.0):
+        return zero
+    rest = wp.pow(wp.float64(1.0) - s, a.drift_power - wp.float64(1.0))
+    return shift * a.drift_power * rest / a.drift_time
+
+
+@wp.func
+def _limited(a: AwasDev, u_old: wp.float64, u: wp.float64, dt: wp.float64) -> wp.float64:
+    if a.ace_max <= wp.float64(0.0):
+        return u
+    return u_old + wp.min(a.ace_max, wp.max(-a.ace_max, (u - u_old) / dt)) * dt
 
 
 @wp.kernel
 def advance(paddles: wp.array(dtype=PaddleDev), awas: wp.array(dtype=AwasDev),
             tctl: wp.array(dtype=wp.float64), ictl: wp.array(dtype=wp.int32),
-            state: wp.array(dtype=wp.vec4d), step: wp.array(dtype=wp.vec2d)):
-    """X(t + dt) and U(t + dt) of each AWAS piston (module docstring); step[k] = (dX, U)."""
+            state: wp.array(dtype=wp.spatial_vectord), step: wp.array(dtype=wp.vec2d)):
+    """X(t + dt) and U(t + dt) of each AWAS piston (:func:`awas_step`); step[k] = (dX, U);
+    state[k] = (X, U, eta_M, t0, D, 0)."""
     k = wp.tid()
     if ictl[1] != 0:
         return
@@ -204,33 +265,42 @@ def advance(paddles: wp.array(dtype=PaddleDev), awas: wp.array(dtype=AwasDev),
     t = tctl[0]
     dt = tctl[1]
     s = state[k]
+    zero = wp.float64(0.0)
+    if dt == zero:       # the motion at the start time: velocity only
+        step[k] = wp.vec2d(zero, s[1])
+        return
     two = wp.float64(2.0)
     xn = s[0]
     un = s[1]
-    if dt == wp.float64(0.0):       # the motion at the start time: velocity only
-        step[k] = wp.vec2d(wp.float64(0.0), un)
-        return
     if t >= a.start:
         th_t = p.omega * (t - p.start) - a.k * (s[0] + a.gauge_x) + p.phase
         eta_t = a.eta1 * wp.cos(th_t) + a.eta2 * wp.cos(two * th_t)
         th = p.omega * (t - p.start) + p.phase
         ui = p.omega * (p.amp1 * wp.cos(th) + two * p.amp2 * wp.cos(two * th))
-        un = ui - a.sqrt_g_d * (s[2] - eta_t)
-        if a.ace_max > wp.float64(0.0):
-            ace = wp.min(a.ace_max, wp.max(-a.ace_max, (un - s[1]) / dt))
-            un = s[1] + ace * dt
+        u_absorb = ui - a.sqrt_g_d * (s[2] - eta_t)
+        if s[4] != zero and t >= s[3] + a.drift_time:
+            s[4] = zero
+        un = _limited(a, s[1], u_absorb + _drift_rate(a, t, s[3], s[4]), dt)
         xn = s[0] + un * dt
+        if s[4] == zero and a.drift_stroke > zero and wp.abs(xn) > a.drift_stroke:
+            s[3] = t
+            s[4] = -xn
+            un = _limited(a, s[1], u_absorb + _drift_rate(a, t, s[3], s[4]), dt)
+            xn = s[0] + un * dt
     else:
         b = paddle_state(p, t + dt)
         xn = b[0]
         un = b[1]
     step[k] = wp.vec2d(xn - s[0], un)
-    state[k] = wp.vec4d(xn, un, s[2], s[3])
+    s[0] = xn
+    s[1] = un
+    state[k] = s
 
 
 class AwasPistons:
-    """The AWAS pistons of a case on a device: the state (X [m], U [m/s], eta_M [m], 0) per
-    piston, its gauges, and the step (dX [m], U [m/s]) the paddle kernel applies."""
+    """The AWAS pistons of a case on a device: the state (X [m], U [m/s], eta_M [m], drift
+    start t0 [s], drift shift D [m], 0) per piston, its gauges, and the step (dX [m],
+    U [m/s]) the paddle kernel applies."""
 
     def __init__(self, paddles: list, sim):
         self.device = sim.device
@@ -242,7 +312,7 @@ class AwasPistons:
                 self.paddles.append(p)
         n = len(self.paddles)
         self.x0 = np.zeros(n)
-        self.state = wp.zeros(n, dtype=wp.vec4d, device=self.device)
+        self.state = wp.zeros(n, dtype=wp.spatial_vectord, device=self.device)
         self.step = wp.zeros(n, dtype=wp.vec2d, device=self.device)
         self.surface = wp.zeros(n, dtype=wp.vec3d, device=self.device)
         self.h = sim.h
@@ -266,11 +336,11 @@ class AwasPistons:
                                  file=getattr(sim, "restart_path", None),
                                  valid="a part written by a run with these AWAS pistons")
             self.x0 = np.asarray(restart_attrs["awas_x0"], np.float64)
-            state = np.asarray(restart_attrs["awas_state"], np.float64).reshape(-1, 4)
+            state = np.asarray(restart_attrs["awas_state"], np.float64).reshape(-1, 6)
         else:
             n = sim.n()
             pos, mk = sim.p.pos[:n].numpy(), sim.p.mk[:n].numpy()
-            state = np.zeros((len(self.paddles), 4))
+            state = np.zeros((len(self.paddles), 6))
             for k, p in enumerate(self.paddles):
                 self.x0[k] = float(pos[mk == p.mk, 0].max())
                 state[k, :2] = (float(p.motion(t)), generation_velocity(p, t))
@@ -289,6 +359,8 @@ class AwasPistons:
             d.k = p.k
             d.eta1 = 0.5 * p.height
             d.eta2 = wt.stokes2_elevation_amplitude(p.height, p.k, p.depth) if c.order == 2 else 0.0
+            d.drift_stroke, d.drift_time = c.drift_stroke, c.drift_time
+            d.drift_power = c.drift_power
             devs.append(d)
             zmin = self.zlimits[0] if c.gauge_zmin is None else c.gauge_zmin
             zmax = self.zlimits[1] if c.gauge_zmax is None else c.gauge_zmax
@@ -335,7 +407,7 @@ class AwasPistons:
                   device=self.device)
 
     def part_attrs(self) -> dict:
-        """The restart state: ``awas_state`` (P, 4) and ``awas_x0`` (P,) [m]."""
+        """The restart state: ``awas_state`` (P, 6) and ``awas_x0`` (P,) [m]."""
         return {"awas_state": self.state.numpy().astype(np.float64),
                 "awas_x0": self.x0.copy()}
 

@@ -2,7 +2,8 @@
 DualSPHysics 5.4.355 measured at its AWAS gauge reproduces the piston displacement that
 DualSPHysics computed from it, step by step (tests/data/dualsphysics/awas_flume, see
 SOURCE.md there); the options DualSPHysics would refuse or FlumeSPH does not implement stop
-with exit 2."""
+with exit 2.  With a smaller ``coefstroke`` (drift/) the drift correction starts at the
+step DualSPHysics reports and brings the piston back as it does."""
 
 import os
 from types import SimpleNamespace
@@ -25,8 +26,8 @@ def without(node, tag):
                    children=[c for c in node.children if c.tag != tag])
 
 
-def piston_and_awas():
-    root = parse_file(os.path.join(DATA, "AwasFlume2D_Def.xml"))
+def piston_and_awas(folder=DATA):
+    root = parse_file(os.path.join(folder, "AwasFlume2D_Def.xml"))
     paddles = root.find("execution").find("special").find("wavepaddles")
     piston = paddles.find("piston")
     case = SimpleNamespace(constants={"gravity": [0.0, 0.0, -9.81]},
@@ -34,18 +35,30 @@ def piston_and_awas():
     node = XmlNode(tag=paddles.tag, attrib=paddles.attrib, line=paddles.line,
                    children=[without(piston, "awas_zsurf")])
     (paddle,) = wpad.parse_wavepaddles(node, case, {"TimeMax": 1.8, "TimeOut": 0.1})
-    # the drift correction of the case never acts here (|X| stays below its 0.035 m)
-    cfg = wa.parse_awas(without(piston.find("awas_zsurf"), "correction"), paddle, 0.03)
+    cfg = wa.parse_awas(piston.find("awas_zsurf"), paddle, 0.03)
     return paddle, cfg, piston.find("awas_zsurf")
 
 
-def dsph_steps():
+def dsph_steps(folder=DATA):
     """(t, X, eta_M, eta_T) per step of DualSPHysics's AWASFreeSurfStep_0000.csv: a row is
     written at t + dt of the step [t, t + dt] with the elevations measured at t + dt and the
-    gauge position X0 + gaugex + X(t)."""
-    d = np.loadtxt(os.path.join(DATA, "AWASFreeSurfStep_0000.csv"), delimiter=";", skiprows=1)
-    stamp, xsurf, zsurf, ztarget = d[:, 0], d[:, 1], d[:, 2], d[:, 3]
-    return stamp, xsurf - 0.1 - PISTON_X0, zsurf, ztarget
+    gauge position X0 + gaugex + X(t) (drift/: no eta_T column)."""
+    d = np.loadtxt(os.path.join(folder, "AWASFreeSurfStep_0000.csv"), delimiter=";",
+                   skiprows=1)
+    stamp, xsurf, zsurf = d[:, 0], d[:, 1], d[:, 2]
+    return stamp, xsurf - 0.1 - PISTON_X0, zsurf, d[:, 3] if d.shape[1] > 3 else None
+
+
+def replay(paddle, cfg, stamp, x, zsurf):
+    """The piston positions the controller computes from DualSPHysics's elevations, from the
+    generation state before its first AWAS step (row j: the step [stamp[j-1], stamp[j]])."""
+    state = wa.AwasState(position=x[1], velocity=wa.generation_velocity(paddle, stamp[0]))
+    out, starts = [], []
+    for j in range(1, len(stamp) - 1):
+        state = wa.awas_step(paddle, cfg, state, stamp[j - 1], stamp[j] - stamp[j - 1], zsurf[j])
+        out.append(state.position)
+        starts.append((state.drift_start, state.drift_shift))
+    return np.array(out), starts
 
 
 def test_config_as_dualsphysics_reports_it():
@@ -77,19 +90,40 @@ def test_piston_motion_follows_dualsphysics_step_by_step():
     stamp, x, zsurf, _ = dsph_steps()
     t0 = stamp[0] - (stamp[1] - stamp[0])
     assert x[0] == pytest.approx(float(paddle.motion(t0)), abs=1e-8)   # still generating
-    state = wa.AwasState(position=x[1], velocity=wa.generation_velocity(paddle, stamp[0]))
-    err = []
-    for j in range(1, len(stamp) - 1):
-        dt = stamp[j] - stamp[j - 1]
-        state = wa.awas_step(paddle, cfg, state, stamp[j - 1], dt, zsurf[j])
-        err.append(state.position - x[j + 1])
-    err = np.abs(np.array(err))
+    ours, starts = replay(paddle, cfg, stamp, x, zsurf)
+    err = np.abs(ours - x[2:])
     assert err.max() < 2.5e-6, err.max()
+    assert all(shift == 0.0 for _, shift in starts)      # |X| < coefstroke A = 0.035 m
     free = np.abs(paddle.motion(stamp[:-1]) - x[1:])
     assert free.max() > 2e-3
 
 
+def test_drift_correction_follows_dualsphysics():
+    """coefstroke 1.05 (|X| > 0.0202 m), coefperiod 1, powerfunc 3: DualSPHysics's Run.out
+    reports "Drift Correction> time:0.728046 -> 1.728046 xp:-0.020214"; the replay starts it
+    at that step with D = 0.020214 m and stays within 3e-5 m of DualSPHysics's piston while it
+    brings the piston back by 20 mm (1.6e-5 m; without it the replay is 20 mm off)."""
+    folder = os.path.join(DATA, "drift")
+    paddle, cfg, _ = piston_and_awas(folder)
+    assert cfg.drift_stroke == pytest.approx(0.0202092, abs=1e-7)
+    stamp, x, zsurf, _ = dsph_steps(folder)
+    ours, starts = replay(paddle, cfg, stamp, x, zsurf)
+    t0, shift = next(s for s in starts if s[1] != 0.0)
+    assert t0 == pytest.approx(0.728046, abs=1e-6) and shift == pytest.approx(0.020214, abs=1e-6)
+    err = np.abs(ours - x[2:])
+    assert err.max() < 3e-5, err.max()
+    cfg.drift_stroke = 0.0
+    off, _ = replay(paddle, cfg, stamp, x, zsurf)
+    assert np.abs(off - x[2:]).max() > 0.015
+
+
 def test_options_refused():
     paddle, _, node = piston_and_awas()
-    with pytest.raises(InputError, match="drift correction"):
+    corr = node.find("correction")
+    corr.attrib["coefstroke"] = "0.9"
+    with pytest.raises(InputError, match="coefstroke"):
         wa.parse_awas(node, paddle, 0.03)
+    early = XmlNode("awas_zsurf", {}, children=[XmlNode("swl", {"value": "0.3"}),
+                                              XmlNode("startawas", {"value": "0.1"})])
+    with pytest.raises(InputError, match="ramp"):
+        wa.parse_awas(early, paddle, 0.03)

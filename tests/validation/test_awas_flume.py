@@ -1,7 +1,6 @@
 """A 2-D piston flume with AWAS against DualSPHysics 5.4.355 on the same XML
-(``tests/data/dualsphysics/awas_flume``, see SOURCE.md there; its drift correction, which
-FlumeSPH refuses, is switched off here: it never acts in this run, |X| staying below its
-0.035 m threshold).  Over 0.6 s to 1.0 s the absorption moves the piston by up to 2.6 mm
+(``tests/data/dualsphysics/awas_flume``, see SOURCE.md there; its drift correction never
+acts in this run, |X| staying below its 0.035 m threshold).  Over 0.6 s to 1.0 s the absorption moves the piston by up to 2.6 mm
 away from the generation motion X_I(t); FlumeSPH's X - X_I stays within 1.5e-4 m of
 DualSPHysics's (the two SPH solutions measure slightly different elevations at the gauge):
 no absorption is 2.6 mm off, a wrong sign 5 mm.  A restart with --stable from the part at
@@ -27,11 +26,9 @@ TMAX = 1.0
 @pytest.fixture(scope="module")
 def flume(tmp_path_factory):
     root = tmp_path_factory.mktemp("awas")
-    xml = root / "AwasFlume2D_Def.xml"
-    text = open(os.path.join(DATA, "AwasFlume2D_Def.xml")).read()
-    xml.write_text(text.replace("<correction ", "<_correction "))
     out = root / "run"
-    assert gencase_main([str(xml), str(out), "--dp", "0.03", "--quiet"]) == 0
+    xml = os.path.join(DATA, "AwasFlume2D_Def.xml")
+    assert gencase_main([xml, str(out), "--dp", "0.03", "--quiet"]) == 0
     case = read_case(out / "AwasFlume2D.h5")
     code, _ = run_case(out, case, "cpu", {}, stable=True, quiet=True, tmax=TMAX)
     assert code == 0
