@@ -84,6 +84,12 @@ def restore_from_part(sim, path, case_name: str):
                              valid="a part written by this sphsolver version")
         sim.floating.restore({k[len("floating_"):]: v for k, v in ratt.items()
                               if k.startswith("floating_")})
+    if sim.motion is not None:
+        if "motion_world" not in ratt:
+            raise InputError("part has no motion state", file=os.fspath(path),
+                             valid="a part written by this sphsolver version")
+        sim.motion.restore({k[len("motion_"):]: v for k, v in ratt.items()
+                            if k.startswith("motion_")})
     # for the inout hook: it restores its zone state from the part's attributes
     sim.restart_attrs = attrs
     sim.restart_path = os.fspath(path)
@@ -143,6 +149,8 @@ class PartWriter:
         c2[I_HALT_REASON] = 0
         c2[I_NLOG] = 0
         rctl = {"ictl": c2, "tctl": tctl.copy(), **ft_attrs, **wave_attrs}
+        if sim.motion is not None:
+            rctl.update({f"motion_{k}": v for k, v in sim.motion.state().items()})
         path = os.path.join(self.folder, part_name(self.index))
         self.written.append(path)
         snapshot_paths = list(self.written)

@@ -74,7 +74,15 @@ class Simulation:
         self.inout = None
         # the MPI domain decomposition (sphsolver.decomposition.attach) when run on ranks
         self.decomp = None
-        self.motion_table = parse_motion(case.blocks.get("motion"), case.mk_blocks, self.tmax)
+        self.motion_table = parse_motion(case.blocks.get("motion"), case.mk_blocks, self.tmax,
+                                         case.folder)
+        self.acc_input = None       # <accinputs> (physics/acceleration_input.py)
+        if "accinputs" in case.blocks:
+            from .physics import acceleration_input as accmod
+            tables = accmod.parse_accinputs(case.blocks["accinputs"], case.mk_blocks,
+                                            case.folder)
+            if tables is not None:
+                self.acc_input = accmod.AccelerationInput(tables, device)
         self._set_mdbc()
         # wave paddles, damping zones, gauges (physics/wave_tank.py): None without them
         self.waves = wave_tank(self, prm)
@@ -152,7 +160,7 @@ class Simulation:
         self.floating = None
         if "floatings" in case.blocks or np.any(np.asarray(case.particles["type"]) == TYPE_FLOATING):
             from .physics import floating as ftmod
-            bodies = ftmod.parse_floatings(case, prm, self.dim, bool(self.per_axes.any()))
+            bodies = ftmod.parse_floatings(case, prm, self.dim)
             if bodies:
                 self.floating = ftmod.Floating(bodies, device, float(prm.get("FtPause", 0.0)),
                                                int(np.max(case.particles["mk"])))
@@ -261,7 +269,8 @@ class Simulation:
         self.divider = Divider(capacity, origin, inv, dims, ncells, dev, self.stable, log_cap,
                                scratch=self._dbase, reach=self.grid_reach)
         self.grid = self.divider.grid
-        self.motion = Motion(self.motion_table, dev) if self.motion_table.nobj else None
+        if getattr(self, "motion", None) is None:      # its state survives a grow()
+            self.motion = Motion(self.motion_table, dev) if self.motion_table.nobj else None
         self._interact = make_interaction(self.cfg, self.fast_math)
         self._sym_cor = make_symplectic_cor(self.cfg.shift > 0)
         self._verlet = make_verlet(self.cfg.shift > 0)
@@ -415,6 +424,8 @@ class Simulation:
                           self.d.press,
                           self.p.type, self.integ.tau, self.d.ace, self.d.arho, self.d.shift,
                           self.integ.tau_new, self.fmax_bits, self.p.mk, self._ft_mass], device=dev)
+        if self.acc_input is not None:
+            self.acc_input.launch(self)
         wp.launch(fold_fmax, dim=FMAX_SLOTS, inputs=[self.ictl, self.fmax_bits], device=dev)
         if self.cfg.visco == 2:
             # T is used by the next evaluation: copy (a Python-side swap would be frozen
