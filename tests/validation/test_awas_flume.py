@@ -4,7 +4,9 @@ acts in this run, |X| staying below its 0.035 m threshold).  Over 0.6 s to 1.0 s
 away from the generation motion X_I(t); FlumeSPH's X - X_I stays within 1.5e-4 m of
 DualSPHysics's (the two SPH solutions measure slightly different elevations at the gauge):
 no absorption is 2.6 mm off, a wrong sign 5 mm.  A restart with --stable from the part at
-0.8 s continues the run bitwise (the AWAS state travels in the part)."""
+0.8 s continues the run bitwise (the AWAS state travels in the part).  The savemotion series
+``WavePaddle_mkb0001.csv`` (the generation motion and theoretical elevations, written at the
+start as DualSPHysics does also with AWAS) equals DualSPHysics's to its printed decimals."""
 
 import os
 import sys
@@ -63,6 +65,23 @@ def test_absorption_motion_close_to_dualsphysics(flume):
         checked += 1
     assert checked == 4
     assert np.max(np.abs(corr_ref[t_ref < TMAX + 0.01])) > 2.5e-3
+
+
+def _series(path):
+    lines = open(path).read().splitlines()
+    i = next(k for k, line in enumerate(lines) if line.startswith("Time [s]"))
+    return np.array([[float(v) for v in line.split(";")] for line in lines[i + 1:] if line])
+
+
+def test_savemotion_equals_dualsphysics(flume):
+    root, _ = flume
+    ref = _series(os.path.join(DATA, "WavePaddle_mkb0001.csv"))
+    ours = _series(root / "run" / "WavePaddle_mkb0001.csv")
+    assert ours.shape == ref.shape
+    assert np.max(np.abs(ours[:, 1] - ref[:, 1])) <= 1.0000001e-6     # the piston position
+    # DualSPHysics ran to 1.8 s: the theoretical columns are zero after TimeMax
+    inside = ref[:, 0] <= TMAX
+    assert np.max(np.abs(ours[inside] - ref[inside])) <= 1.0000001e-6
 
 
 def test_restart_continues_bitwise(flume):
