@@ -33,9 +33,11 @@ D = -X(t + dt) (and already acts in that step): for T_c = ``coefperiod`` * T the
 velocity before the acceleration limit gets
     dX_D/dt = D p (1 - s)^(p - 1) / T_c,   s = (t - t0) / T_c,   p = ``powerfunc``
 (X_D = D (1 - (1 - s)^p) brings the piston back by D).  Reproduced on DualSPHysics's
-per-step output with a correction of 20 mm to 1.6e-5 m.  The state per piston, (X, U_C, eta_M) (host:
-:class:`AwasState`; device: :class:`AwasPistons`), and X0 are written in each part and
-restored by a restart, so a ``--stable`` restart continues bitwise.  Units SI.
+per-step output with a correction of 20 mm to 1.6e-5 m.
+
+The state per piston, (X, U_C, eta_M, t0, D) on the device (:class:`AwasPistons`), and X0 are
+written in each part and restored by a restart, so a ``--stable`` restart continues bitwise.
+Units SI.
 """
 
 from __future__ import annotations
@@ -74,16 +76,6 @@ class AwasConfig:
     drift_stroke: float = 0.0       # m, |X| that starts a drift correction (0: none)
     drift_time: float = 0.0         # s, its duration T_c
     drift_power: float = 1.0        # -, its power p
-
-
-@dataclass
-class AwasState:
-    """What AWAS carries from step to step (and in a restart)."""
-
-    position: float       # m, paddle displacement X(t)
-    velocity: float       # m/s, paddle velocity U_C(t)
-    drift_start: float = 0.0    # s, start t0 of the drift correction in progress
-    drift_shift: float = 0.0    # m, its total displacement D (0: none in progress)
 
 
 def parse_awas(node, paddle, dp: float) -> AwasConfig:
@@ -134,15 +126,6 @@ def parse_awas(node, paddle, dp: float) -> AwasConfig:
                          else None), **drift)
 
 
-def target_elevation(paddle, cfg: AwasConfig, t: float, position: float) -> float:
-    """eta_T [m] at time t [s] for the paddle displacement ``position`` [m]."""
-    x = position + cfg.gauge_x
-    theta = paddle.omega * (t - paddle.start) - paddle.k * x + paddle.phase
-    eta = wt.regular_wave(paddle.height, paddle.period, paddle.depth, paddle.k, theta, 0.0,
-                          paddle.ramp_factor(t - paddle.start))
-    return float(eta[0] if cfg.order == 1 else eta[1])
-
-
 def generation_velocity(paddle, t: float) -> float:
     """U_I(t) = dX_I/dt [m/s] with the ramp (the rate :func:`wave_paddle.paddle_state` gives)."""
     tau = t - paddle.start
@@ -158,40 +141,6 @@ def generation_velocity(paddle, t: float) -> float:
     s = min(tau / ramp_time, 1.0)
     r = s * s * (6.0 - 8.0 * s + 3.0 * s * s)
     return 12.0 * s * (1.0 - s) ** 2 / ramp_time * f + r * df
-
-
-def _drift_velocity(cfg: AwasConfig, t: float, t0: float, shift: float) -> float:
-    """dX_D/dt [m/s] of the drift correction X_D = D (1 - (1 - s)^p), s = (t - t0) / T_c."""
-    s = (t - t0) / cfg.drift_time
-    if shift == 0.0 or s >= 1.0:
-        return 0.0
-    return shift * cfg.drift_power * (1.0 - s) ** (cfg.drift_power - 1.0) / cfg.drift_time
-
-
-def awas_step(paddle, cfg: AwasConfig, state: AwasState, t: float, dt: float,
-              eta_measured: float) -> AwasState:
-    """The state at t + dt [s] from the state at t and the elevation eta_M [m] measured at
-    the gauge after the particle update of the step (t >= cfg.start)."""
-    eta_target = target_elevation(paddle, cfg, t, state.position)
-    u_reflected = math.sqrt(paddle.gravity / paddle.depth) * (eta_measured - eta_target)
-    u_absorb = generation_velocity(paddle, t) - u_reflected
-    a_max = cfg.limit_ace * paddle.amplitude * paddle.omega ** 2
-
-    def limited(u):
-        if cfg.limit_ace <= 0:
-            return u
-        return state.velocity + min(a_max, max(-a_max, (u - state.velocity) / dt)) * dt
-
-    t0, shift = state.drift_start, state.drift_shift
-    if shift != 0.0 and t >= t0 + cfg.drift_time:
-        shift = 0.0
-    u_new = limited(u_absorb + _drift_velocity(cfg, t, t0, shift))
-    x_new = state.position + u_new * dt
-    if shift == 0.0 and cfg.drift_stroke > 0 and abs(x_new) > cfg.drift_stroke:
-        t0, shift = t, -x_new
-        u_new = limited(u_absorb + _drift_velocity(cfg, t, t0, shift))
-        x_new = state.position + u_new * dt
-    return AwasState(position=x_new, velocity=u_new, drift_start=t0, drift_shift=shift)
 
 
 # ------------------------------------------------------------------- the device side
@@ -235,7 +184,7 @@ def take_elevation(awas: wp.array(dtype=AwasDev), surface: wp.array(dtype=wp.vec
 
 @wp.func
 def _drift_rate(a: AwasDev, t: wp.float64, t0: wp.float64, shift: wp.float64) -> wp.float64:
-    """dX_D/dt of the drift correction in progress (:func:`_drift_velocity`)."""
+    """dX_D/dt of the drift correction in progress (module docstring)."""
     zero = wp.float64(0.0)
     s = (t - t0) / a.drift_time
     if shift == zero or s >= wp.float64(1.0):
@@ -255,7 +204,7 @@ def _limited(a: AwasDev, u_old: wp.float64, u: wp.float64, dt: wp.float64) -> wp
 def advance(paddles: wp.array(dtype=PaddleDev), awas: wp.array(dtype=AwasDev),
             tctl: wp.array(dtype=wp.float64), ictl: wp.array(dtype=wp.int32),
             state: wp.array(dtype=wp.spatial_vectord), step: wp.array(dtype=wp.vec2d)):
-    """X(t + dt) and U(t + dt) of each AWAS piston (:func:`awas_step`); step[k] = (dX, U);
+    """X(t + dt) and U(t + dt) of each AWAS piston (module docstring); step[k] = (dX, U);
     state[k] = (X, U, eta_M, t0, D, 0)."""
     k = wp.tid()
     if ictl[1] != 0:

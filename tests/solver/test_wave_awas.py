@@ -1,6 +1,6 @@
-"""AWAS on a piston (physics/wave_awas.py): the controller fed with the free-surface elevation
-DualSPHysics 5.4.355 measured at its AWAS gauge reproduces the piston displacement that
-DualSPHysics computed from it, step by step (tests/data/dualsphysics/awas_flume, see
+"""AWAS on a piston (physics/wave_awas.py): the controller kernel fed with the free-surface
+elevation DualSPHysics 5.4.355 measured at its AWAS gauge reproduces the piston displacement
+that DualSPHysics computed from it, step by step (tests/data/dualsphysics/awas_flume, see
 SOURCE.md there); the options DualSPHysics would refuse or FlumeSPH does not implement stop
 with exit 2.  With a smaller ``coefstroke`` (drift/) the drift correction starts at the
 step DualSPHysics reports and brings the piston back as it does."""
@@ -14,8 +14,11 @@ import pytest
 from gencase.xmlread import parse_file
 from sphsolver.errors import InputError
 from sphsolver.io import MkBlock, XmlNode
+import warp as wp
+
 from sphsolver.physics import wave_awas as wa
 from sphsolver.physics import wave_paddle as wpad
+from sphsolver.physics import wave_theory as wt
 
 DATA = os.path.join(os.path.dirname(__file__), "..", "data", "dualsphysics", "awas_flume")
 PISTON_X0 = 0.01    # m, the front of the piston particles at dp 0.03 (Run.out "Piston position")
@@ -50,15 +53,36 @@ def dsph_steps(folder=DATA):
 
 
 def replay(paddle, cfg, stamp, x, zsurf):
-    """The piston positions the controller computes from DualSPHysics's elevations, from the
-    generation state before its first AWAS step (row j: the step [stamp[j-1], stamp[j]])."""
-    state = wa.AwasState(position=x[1], velocity=wa.generation_velocity(paddle, stamp[0]))
-    out, starts = [], []
+    """The piston positions and drift corrections (t0, D) the device controller computes from
+    DualSPHysics's elevations, from the generation state before its first AWAS step (row j:
+    the step [stamp[j-1], stamp[j]])."""
+    paddle.awas = cfg
+    sim = SimpleNamespace(device="cpu", h=0.05, dim=2, mass_fluid=0.9, dp=0.03,
+                          tctl=wp.zeros(8, dtype=wp.float64, device="cpu"),
+                          ictl=wp.zeros(8, dtype=wp.int32, device="cpu"))
+    pistons = wa.AwasPistons([paddle], sim)
+    pistons.zlimits = (0.0, 1.0)
+    pistons._build(sim)
+    paddles = wpad.WavePaddles([paddle], "cpu", pistons)
+    state = np.zeros((1, 6))
+    state[0, :2] = x[1], wa.generation_velocity(paddle, stamp[0])
+    out, drift = [], []
     for j in range(1, len(stamp) - 1):
-        state = wa.awas_step(paddle, cfg, state, stamp[j - 1], stamp[j] - stamp[j - 1], zsurf[j])
-        out.append(state.position)
-        starts.append((state.drift_start, state.drift_shift))
-    return np.array(out), starts
+        state[0, 2] = zsurf[j]
+        pistons.state.assign(state)
+        sim.tctl.assign(np.array([stamp[j - 1], stamp[j] - stamp[j - 1], 0, 0, 0, 0, 0, 0]))
+        pistons.advance(sim, paddles.dev)
+        state = pistons.state.numpy().astype(np.float64)
+        out.append(state[0, 0])
+        drift.append((state[0, 3], state[0, 4]))
+    return np.array(out), drift
+
+
+def target(paddle, t, position):
+    """eta_T of the module docstring: eta_2 at the distance X + gaugex (0.1 m)."""
+    theta = paddle.omega * (t - paddle.start) - paddle.k * (position + 0.1) + paddle.phase
+    return wt.regular_wave(paddle.height, paddle.period, paddle.depth, paddle.k, theta, 0.0,
+                           1.0)[1]
 
 
 def test_config_as_dualsphysics_reports_it():
@@ -70,14 +94,12 @@ def test_config_as_dualsphysics_reports_it():
 
 
 def test_target_elevation_equals_dualsphysics():
-    paddle, cfg, _ = piston_and_awas()
+    paddle, _, _ = piston_and_awas()
     stamp, x, _, ztarget = dsph_steps()
     # row j: the step [stamp[j-1], stamp[j]] with the piston at x[j]
-    ours = np.array([wa.target_elevation(paddle, cfg, t, xx) for t, xx in zip(stamp[:-1], x[1:])])
-    assert np.max(np.abs(ours - ztarget[1:])) < 2e-9
+    assert np.max(np.abs(target(paddle, stamp[:-1], x[1:]) - ztarget[1:])) < 2e-9
     # at t + dt instead of t: 1e-5 m off
-    late = np.array([wa.target_elevation(paddle, cfg, t, xx) for t, xx in zip(stamp[1:], x[1:])])
-    assert np.max(np.abs(late - ztarget[1:])) > 5e-6
+    assert np.max(np.abs(target(paddle, stamp[1:], x[1:]) - ztarget[1:])) > 5e-6
 
 
 def test_piston_motion_follows_dualsphysics_step_by_step():
