@@ -55,6 +55,10 @@ class WaveTank:
         if sim.decomp is not None and self.gauge_list:
             raise InputError("gauges are not supported with MPI ranks",
                              valid="run the case in one process, or remove <gauges>")
+        if sim.decomp is not None and self.awas is not None:
+            raise InputError("AWAS (<awas_zsurf>) is not supported with MPI ranks",
+                             valid="run the case in one process, or set <awas_zsurf "
+                             "active=\"false\">")
         if self.paddles is not None and not restart:
             for p in self.paddles.paddles:
                 write_savemotion(outdir, p)
