@@ -92,17 +92,6 @@ def _mk_values(text: str, line: int) -> list:
     return out
 
 
-def _float(node, tag, key, default):
-    c = node.find(tag)
-    if c is None or c.get(key) is None:
-        return default
-    try:
-        return float(c.get(key))
-    except ValueError:
-        raise InputError(f"<{tag} {key}='{c.get(key)}'> is not a number", line=c.line,
-                         valid=f'<{tag} {key}="0"/>') from None
-
-
 def _rows(ele, folder) -> np.ndarray:
     """(R, 7) rows: time, linear and angular acceleration."""
     if ele.find("acctimes") is not None and ele.find("acctimesfile") is not None:
@@ -176,10 +165,10 @@ def parse_accinputs(node, mk_blocks, folder: str) -> AccTables | None:
                                  line=ele.line, valid="one <accinput> per mk")
             mk_to_input[blk.mk] = k
         s = AccInput()
-        s.t_start = _float(ele, "time", "start", 0.0)
-        s.t_end = _float(ele, "time", "end", np.finfo(np.float64).max)
+        s.t_start = mf.child_number(ele, "time", "start", 0.0)
+        s.t_end = mf.child_number(ele, "time", "end", np.finfo(np.float64).max)
         c = ele.find("acccentre")
-        s.centre = wp.vec3d(*(_float(ele, "acccentre", a, 0.0) for a in "xyz")) \
+        s.centre = wp.vec3d(*(mf.child_number(ele, "acccentre", a, 0.0) for a in "xyz")) \
             if c is not None else wp.vec3d(0.0, 0.0, 0.0)
         g = ele.find("globalgravity")
         s.gravity_on = 1 if g is not None and \

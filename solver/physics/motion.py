@@ -132,17 +132,6 @@ def _vec(node, tag, default=(0.0, 0.0, 0.0)):
                          valid=f'<{tag} x="0" y="0" z="0"/>') from None
 
 
-def _scalar(node, tag, key, default=None):
-    c = node.find(tag)
-    if c is None or c.get(key) is None:
-        return default
-    try:
-        return float(c.get(key))
-    except ValueError:
-        raise InputError(f"<{tag} {key}='{c.get(key)}'> is not a number", line=c.line,
-                         valid=f'<{tag} {key}="1"/>') from None
-
-
 def _flag(node, tag):
     c = node.find(tag)
     return c is not None and str(c.get("value", "false")).strip().lower() in ("true", "1")
@@ -222,17 +211,17 @@ def _segment(m, kind, oid, t, t1, tau, chain, refs, tables):
                              valid="axisp1 and axisp2 must differ")
         s.p1, s.p2 = wp.vec3d(*p1), wp.vec3d(*p2)
         if kind in (K_ROT, K_CIR):
-            s.w = _scalar(m, "vel", "ang", 0.0) * ang
+            s.w = mf.child_number(m, "vel", "ang", 0.0) * ang
             new.w = s.w
         elif kind in (K_ROTACE, K_CIRACE):
-            w0 = _scalar(m, "velini", "ang", None)
+            w0 = mf.child_number(m, "velini", "ang", None)
             s.w = (chain.w if prev == "ang" else 0.0) if w0 is None else w0 * ang
-            s.al = _scalar(m, "ace", "ang", 0.0) * ang
+            s.al = mf.child_number(m, "ace", "ang", 0.0) * ang
             new.w = s.w + s.al * tau
         else:
-            s.w = _scalar(m, "ampl", "v", 0.0) * ang
-            s.al = _scalar(m, "freq", "v", 0.0)
-            p = _scalar(m, "phase", "v", None)
+            s.w = mf.child_number(m, "ampl", "v", 0.0) * ang
+            s.al = mf.child_number(m, "freq", "v", 0.0)
+            p = mf.child_number(m, "phase", "v", None)
             s.phr = (chain.phr if prev == "sinang" else 0.0) if p is None else p * ang
             new.phr = s.phr + 2 * math.pi * s.al * tau
         if kind in (K_CIR, K_CIRACE, K_CIRSINU):

@@ -277,3 +277,16 @@ def table_rate(times: wp.array(dtype=wp.float64), vals: wp.array(dtype=wp.vec3d)
     if span <= wp.float64(0.0):
         return zero
     return (vals[k] - vals[k - 1]) / span
+
+
+def child_number(node, tag, key, default=None):
+    """The number attribute `key` of the child `tag` of `node`, or `default` when either is
+    missing; a value that is no number is an InputError naming the line."""
+    c = node.find(tag)
+    if c is None or c.get(key) is None:
+        return default
+    try:
+        return float(c.get(key))
+    except ValueError:
+        raise InputError(f"<{tag} {key}='{c.get(key)}'> is not a number", line=c.line,
+                         valid=f'<{tag} {key}="0"/>') from None
