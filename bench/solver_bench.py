@@ -210,6 +210,28 @@ def print_kernel_table(r):
                   f"{t * 1e9 / (steps * n):8.2f} ns/particle-step {100 * t / ktot:5.1f} %")
 
 
+def run_counted(sim, steps, batch=64):
+    """``steps`` steps in batches of at most ``batch``, as sphsolver's run loop takes them:
+    the device halts a batch early (exclusion log half full, room for inlet particles), so
+    between batches the host clears the halt and drops the exclusion log, and every step
+    counted here was run.  Raises the failure a step recorded."""
+    from sphsolver.state import I_FAIL, I_HALT, I_HALT_REASON, I_LOG_OVER, I_NLOG, I_STEP
+    ctl = sim.decomp if sim.decomp is not None else sim
+    first = None
+    while True:
+        ictl, tctl = ctl.control()
+        first = int(ictl[I_STEP]) if first is None else first
+        if ictl[I_FAIL]:
+            sim.check_failure()
+        if ictl[I_HALT]:
+            ictl[I_HALT] = ictl[I_HALT_REASON] = ictl[I_NLOG] = ictl[I_LOG_OVER] = 0
+            ctl.set_control(ictl, tctl)
+        done = int(ictl[I_STEP]) - first
+        if done >= steps:
+            return
+        sim.run_steps(min(batch, steps - done))
+
+
 def bench_one(case, device, steps, warmup, stable, kernel_steps=0, comm=None):
     """One timed run; ``comm`` (an MPI world of > 1 ranks): decomposed over its ranks, the
     wall time is the slowest rank's and the particle count the global one."""
@@ -222,14 +244,14 @@ def bench_one(case, device, steps, warmup, stable, kernel_steps=0, comm=None):
         attach(sim, comm)
     sim.initialise()
     dev = wp.get_device(device)
-    sim.run_steps(warmup)
+    run_counted(sim, warmup)
     wp.synchronize_device(dev)
     n = sim.decomp.n() if sim.decomp is not None else sim.n()
     st0 = dict(sim.decomp.stats) if sim.decomp is not None else None
     if comm is not None:
         comm.Barrier()
     t0 = time.perf_counter()
-    sim.run_steps(steps)
+    run_counted(sim, steps)
     wp.synchronize_device(dev)
     wall = time.perf_counter() - t0
     mpi = None
@@ -245,9 +267,7 @@ def bench_one(case, device, steps, warmup, stable, kernel_steps=0, comm=None):
                "exchange_share": max(r["exchange_s"] + r["reduce_s"] for r in ranks) / wall,
                "mpi_share": max(r["mpi_s"] for r in ranks) / wall}
     ictl, tctl = sim.control()
-    if ictl[1]:
-        print(f"warning: the run halted (reason {int(ictl[15])}) during the timed steps",
-              file=sys.stderr)
+    n = round(0.5 * (n + (sim.decomp.n() if sim.decomp is not None else sim.n())))
     mem_high = None
     if dev.is_cuda:
         try:
@@ -256,7 +276,7 @@ def bench_one(case, device, steps, warmup, stable, kernel_steps=0, comm=None):
             mem_high = None
     arrays = sim.memory_bytes()
     phases = kernels = None
-    if kernel_steps > 0 and not ictl[1]:
+    if kernel_steps > 0:
         phases, kernels = kernel_times(sim, dev, kernel_steps)
     return {"phases": phases, "kernels": kernels, "kernel_steps": kernel_steps,
             "cell_mode": sim.cell_mode,"card": dev.name, "device": str(dev), "particles": n, "steps": steps,
