@@ -386,7 +386,7 @@ class InOut(InOutRecords):
         live = np.ones(n, dtype=bool) if p.get("excl") is None else np.asarray(p["excl"]) == 0
         zs = self.zsurf_at(time)
         columns = self.mesh.host_levels(self.gauges.pull_columns(), time)
-        level = lambda i, q: self.gauges.levels_at(i, q, columns, zs[i])
+        below = lambda i, q: self.gauges.below_at(i, q, columns, zs[i])
         counts = {name: np.zeros(self.nz, dtype=np.int64) for name in COUNTER_NAMES}
         new_type = ptype.copy()
         remove = np.zeros(n, dtype=bool)
@@ -403,7 +403,7 @@ class InOut(InOutRecords):
                 fin = fidx[z.in_zone(pos[fidx], self.config.use_box_limit)]
                 fin = fin[~remove[fin] & (new_type[fin] == TYPE_FLUID)]
                 if fin.size:
-                    above = ((pos[fin, 2] > level(i, pos[fin])) if z.zsurf.remove
+                    above = (~below(i, pos[fin]) if z.zsurf.remove
                              else np.zeros(fin.size, bool))
                     rm = above | (z.input_treatment == INPUT_REMOVE)
                     conv = ~rm & (z.input_treatment == INPUT_CONVERT)
@@ -419,8 +419,8 @@ class InOut(InOutRecords):
                 continue
             d = -z.plane_distance(pos[bi])                # depth behind the plane
             out = d > z.width
-            zs_b = level(i, pos[bi])
-            above = (pos[bi, 2] > zs_b) if z.zsurf.remove else np.zeros(bi.size, bool)
+            below_b = below(i, pos[bi])
+            above = ~below_b if z.zsurf.remove else np.zeros(bi.size, bool)
             rm = out | above
             remove[bi[rm]] = True
             counts["removed_outflow"][i] += int(out.sum())
@@ -432,7 +432,7 @@ class InOut(InOutRecords):
             if z.refilling != REFILL_ADVANCED:
                 mk = cross.copy()
                 if z.refilling != REFILL_SIMPLE_FULL:
-                    mk &= pos[bi, 2] <= zs_b
+                    mk &= below_b
                 if mk.any():
                     create_from.append((pos[bi[mk]] - z.direction * z.width, i))
         bzone[remove] = -1
@@ -443,7 +443,7 @@ class InOut(InOutRecords):
                 if z.refilling != REFILL_ADVANCED:
                     continue
                 sel = np.nonzero(bzone == i)[0]
-                pts = advanced_refill_points(z, pos[sel], lambda q, i=i: level(i, q), self.dp,
+                pts = advanced_refill_points(z, pos[sel], lambda q, i=i: below(i, q), self.dp,
                                              self.dim)
                 if pts.shape[0]:
                     create_from.append((pts, i))

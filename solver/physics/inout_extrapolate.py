@@ -31,7 +31,7 @@ from ..kernels import kernel_fac, kernel_w
 from ..neighbours import CellGrid, cell_hi, cell_linear, cell_lo
 from ..state import (FAIL_CAPACITY, I_FAIL, I_FAIL_IDP, I_FAIL_IDX, I_FAIL_WHAT, I_HALT,
                      I_NEXT_IDP, I_NP, T_FAIL_VAL)
-from .inout_zsurf_line import ZsurfColumns, column_level
+from .inout_zsurf_line import ZsurfColumns, below_zsurf, column_level
 
 TYPE_FLUID = 3
 TYPE_BUFFER = 4
@@ -409,8 +409,8 @@ def classify_kernel(pos: wp.array(dtype=wp.vec3d), ptype: wp.array(dtype=wp.uint
                 if use_box_limit == 1 and box_outside_distance(p, box_lo[z], box_hi[z]) > wp.float64(0.0):
                     inside = False
                 if inside:
-                    above = remove_above[z] != 0 and p[2] > column_level(columns, z, p,
-                                                                         zsurf[z])
+                    above = remove_above[z] != 0 and not below_zsurf(columns, z, p,
+                                                                     zsurf[z])
                     if above:
                         excl[i] = wp.uint8(4)
                         wp.atomic_add(counts, z, C_REM_ZSURF, 1)
@@ -437,8 +437,8 @@ def classify_kernel(pos: wp.array(dtype=wp.vec3d), ptype: wp.array(dtype=wp.uint
             best = z
     z = best
     d = -wp.dot(p - plane_point[z], direction[z])
-    zs = column_level(columns, z, p, zsurf[z])
-    above = remove_above[z] != 0 and p[2] > zs
+    below = below_zsurf(columns, z, p, zsurf[z])
+    above = remove_above[z] != 0 and not below
     if d > width[z]:
         excl[i] = wp.uint8(4)
         zone[i] = -1
@@ -451,7 +451,7 @@ def classify_kernel(pos: wp.array(dtype=wp.vec3d), ptype: wp.array(dtype=wp.uint
         ptype[i] = wp.uint8(TYPE_FLUID)
         zone[i] = -1
         wp.atomic_add(counts, z, C_TO_FLUID, 1)
-        if refilling[z] != 2 and (refilling[z] == 0 or p[2] <= zs):
+        if refilling[z] != 2 and (refilling[z] == 0 or below):
             create[i] = z + 1
     else:
         zone[i] = z

@@ -29,7 +29,7 @@ import warp as wp
 from ..state import I_HALT
 from .inout_extrapolate import gauge_kernel
 from .inout_reader import ZSURF_CALCULATED
-from .inout_zsurf_line import ZsurfColumns, column_levels_np
+from .inout_zsurf_line import ZsurfColumns, below_zsurf_np, column_levels_np
 
 
 def surface_from_gauge(z: np.ndarray, fill: np.ndarray, limit: float) -> float:
@@ -161,6 +161,8 @@ class ZsurfGauges:
         cols.axis = wp.array(np.array(self.col_axis, dtype=np.float64).reshape(-1, 3),
                              dtype=wp.vec3d, device=device)
         cols.level = self.col_level
+        self.single = not self.col_count.any()
+        cols.single = int(self.single)
         self.columns = cols
         self._gauges = {i: self._gauge(z) for i, z in enumerate(zones) if self.mask[i]}
 
@@ -225,6 +227,14 @@ class ZsurfGauges:
         f = int(self.col_first[zone])
         return column_levels_np(columns[f:f + n], self.col_origin[zone], self.col_axis[zone],
                                 pos)
+
+    def below_at(self, zone: int, pos, columns: np.ndarray, uniform: float) -> np.ndarray:
+        """Host test of positions ``pos`` of ``zone`` at or below its zsurf
+        (:func:`.inout_zsurf_line.below_zsurf`; ``columns`` and ``uniform`` as
+        :meth:`levels_at`)."""
+        pos = np.asarray(pos, dtype=np.float64).reshape(-1, 3)
+        return below_zsurf_np(pos[:, 2], self.levels_at(zone, pos, columns, uniform),
+                              self.single)
 
 
 __all__ = ["ZsurfGauges", "column_surface_kernel", "surface_from_gauge", "surface_kernel",

@@ -5,7 +5,7 @@ step 4; DualSPHysics v5.4 ``JSphInOut::ComputeStepFillingCpu``), on the host
 Every ``refillingrate`` steps (the 1st, the (1 + rate)th, ...: DualSPHysics's
 ``Nstep % RefillingRate == 0`` with its step count from 0), for each point p of a zone whose
 plane point p' = p + n dp/2 is at or below the zone's zsurf (its column's level for a
-non-uniform zsurf), the depth behind the plane
+non-uniform zsurf; in float32 or float64 as :func:`.inout_zsurf_line.below_zsurf`), the depth behind the plane
 
     d_max = max_j ( d_j + sqrt(dp^2 - l_j^2) )                               [m]
 
@@ -27,7 +27,7 @@ from ..state import I_HALT, I_NEXT_IDP, I_NP
 from .inout_extrapolate import (C_CREATED, TYPE_BUFFER, halted_or_beyond, reserve_slots)
 from .inout_points import orthonormal_pair, pairs_within
 from .inout_reader import REFILL_ADVANCED
-from .inout_zsurf_line import ZsurfColumns, column_level
+from .inout_zsurf_line import ZsurfColumns, below_zsurf
 
 
 def scan_storage(count: int, device):
@@ -39,12 +39,12 @@ def scan_storage(count: int, device):
     return wp.empty(max(int(size), 1), dtype=wp.uint8, device=device)
 
 
-def advanced_refill_points(z, bpos: np.ndarray, zsurf_of, dp: float, dim: int) -> np.ndarray:
+def advanced_refill_points(z, bpos: np.ndarray, below_of, dp: float, dim: int) -> np.ndarray:
     """New buffer positions (k, 3) [m] of one zone ``z`` (module docstring) from the
-    positions ``bpos`` of its buffer particles; ``zsurf_of(positions)``: the zone's zsurf
-    there [m] (its column's level for a non-uniform zsurf)."""
+    positions ``bpos`` of its buffer particles; ``below_of(positions)``: whether they are
+    at or below the zone's zsurf (:func:`.inout_zsurf_line.below_zsurf_np`)."""
     plane_pts = z.points + z.direction * (dp / 2)
-    act = np.nonzero(plane_pts[:, 2] <= zsurf_of(plane_pts))[0]
+    act = np.nonzero(below_of(plane_pts))[0]
     if act.size == 0:
         return np.zeros((0, 3))
     pp = plane_pts[act]
@@ -128,7 +128,7 @@ def refill_depth_kernel(ictl: wp.array(dtype=wp.int32), nstep: wp.array(dtype=wp
         return
     z = point_zone[k]
     pp = plane_pts[k]
-    if pp[2] > column_level(columns, z, pp, zsurf[z]):
+    if not below_zsurf(columns, z, pp, zsurf[z]):
         return
     nd = direction[z]
     dp32 = wp.float32(dp)

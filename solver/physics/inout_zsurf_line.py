@@ -18,7 +18,19 @@ particle (and every refilling point) the level of the column it faces:
   first end, s in float32 as in DualSPHysics.
 
 With N = 1 (every 2-D zone, or a 3-D zone narrower than dp) the zsurf is uniform, one level
-per zone.  A non-uniform zone starts with no buffer particle: v5.4 counts the initial
+per zone.
+
+A position z is at or below the zsurf level L of its zone (:func:`below_zsurf`) when
+
+    float32(z) <= float32(L)     when no zone of the case has columns,
+    z <= float64(float32(L_c))   [column c] or z <= L [uniform zone] otherwise,
+
+as DualSPHysics v5.4 tests its zones: with uniform levels only it compares the float32
+position with the float32 level (``JSphInOut::ComputeStepCpu``, ``ComputeStepFillingCpu``);
+once a zone is non-uniform it flags every particle and refilling point of every zone
+against its level apart (``ComputeZsurfokPartCpu``, ``ComputeZsurfokPtosCpu``), taken here
+in float64, the test that gives DualSPHysics's particle counts on the rough-bed case
+(tests/validation/test_rough_bed_dualsphysics.py).  A non-uniform zone starts with no buffer particle: v5.4 counts the initial
 points below zsurf only for a uniform zsurf (``ComputeActivePoints``), so its buffer is
 filled by refilling.  Levels in m, positions in m.
 """
@@ -63,13 +75,15 @@ class ZsurfColumns:
     """The gauge columns of every zone on the device: zone z has ``count[z]`` columns
     (0: a uniform zsurf, the zone's own level is used) whose levels [m] are
     ``level[first[z] + c]``; ``origin[z]`` [m] and ``axis[z]`` [1/m] give a position's
-    column (module docstring)."""
+    column (module docstring); ``single`` 1 when no zone has columns (the zsurf tests in
+    float32, :func:`below_zsurf`)."""
 
     first: wp.array(dtype=wp.int32)
     count: wp.array(dtype=wp.int32)
     origin: wp.array(dtype=wp.vec3d)
     axis: wp.array(dtype=wp.vec3d)
     level: wp.array(dtype=wp.float64)
+    single: wp.int32
 
 
 @wp.func
@@ -88,6 +102,26 @@ def column_level(cols: ZsurfColumns, z: int, p: wp.vec3d, uniform: wp.float64) -
     return wp.float64(wp.float32(cols.level[cols.first[z] + c]))
 
 
+@wp.func
+def below_zsurf(cols: ZsurfColumns, z: int, p: wp.vec3d, uniform: wp.float64) -> bool:
+    """Whether position p [m] of zone z is at or below its zsurf (:func:`column_level`),
+    in float32 or float64 as the module docstring says."""
+    level = column_level(cols, z, p, uniform)
+    if cols.single != 0:
+        return wp.float32(p[2]) <= wp.float32(level)
+    return p[2] <= level
+
+
+def below_zsurf_np(z, level, single: bool) -> np.ndarray:
+    """Host form of :func:`below_zsurf`: heights ``z`` [m] against their zsurf ``level``
+    [m] (from :func:`column_levels_np` or the zone's uniform level)."""
+    z = np.asarray(z, dtype=np.float64)
+    level = np.asarray(level, dtype=np.float64)
+    if single:
+        return z.astype(np.float32) <= level.astype(np.float32)
+    return z <= level
+
+
 def column_levels_np(levels, origin, axis, pos) -> np.ndarray:
     """Host form of :func:`column_level` for one zone: the zsurf [m] at positions
     ``pos`` (k,3) from that zone's column ``levels`` (N,)."""
@@ -98,4 +132,5 @@ def column_levels_np(levels, origin, axis, pos) -> np.ndarray:
     return levels[c].astype(np.float32).astype(np.float64)
 
 
-__all__ = ["ZsurfColumns", "column_level", "column_levels_np", "gauge_line"]
+__all__ = ["ZsurfColumns", "below_zsurf", "below_zsurf_np", "column_level", "column_levels_np",
+           "gauge_line"]
