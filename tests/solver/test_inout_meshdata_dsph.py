@@ -1,7 +1,8 @@
 """Mesh-data inlets against DualSPHysics 5.4.355 (CPU) on the ``inletmesh__01_Basic``
 examples (tests/data/dualsphysics/inletmesh/SOURCE.md): the initial buffers of the three
 cases, the buffer velocity imposed from the mesh data at DualSPHysics's part times and
-positions, and ``inletmesh__02_Complex`` stopping on its missing velocity file."""
+positions, the particles CaseJet3dMeshVel1 creates part by part, and
+``inletmesh__02_Complex`` stopping on its missing velocity file."""
 
 import hashlib
 import os
@@ -14,6 +15,7 @@ import warp as wp
 
 from gencase.cli import default_name, generate
 from sphsolver.errors import InputError
+from sphsolver.io import list_parts, read_part
 from sphsolver.physics.inout import InOut
 from sphsolver.state import ICTL_SIZE, T_T, TCTL_SIZE
 
@@ -62,6 +64,31 @@ def test_buffer_velocity_equals_dualsphysics(name):
     # the data varies in time and across the zone in the compared parts
     last = ref[ref[:, 0] == parts[-1]]
     assert np.ptp(last[:, 6:9], axis=0).max() > 0.1
+
+
+@pytest.mark.validation
+def test_created_particles_per_part_equal_dualsphysics(tmp_path):
+    """CaseJet3dMeshVel1 over 0.3 s (advanced refilling below the fixed zsurf 0.3 m): the
+    same steps, part times, particles and inlet particles created per part (854 = 2
+    layers of the 7 x 61 points: the row at z = 0.3 m refills, its float32 height equal
+    to the float32 zsurf) as DualSPHysics 5.4.355."""
+    from sphsolver.run import run_case
+    data, _io = _inout(BASIC / "CaseJet3dMeshVel1_Def.xml")
+    ref = np.loadtxt(REF / "CaseJet3dMeshVel1_counts.csv", delimiter=";", skiprows=1)
+    code, _ = run_case(str(tmp_path), data, "cpu", {}, quiet=True, tmax=0.3, tout=0.1)
+    assert code == 0
+    parts = list_parts(tmp_path)
+    assert len(parts) == 4
+    created_before = 0
+    for k, path in enumerate(parts):
+        a, at = read_part(path)
+        created = int(np.sum(at["inout_created_total"]))
+        assert at["time"] == pytest.approx(ref[k, 1], rel=1e-6, abs=1e-9)
+        assert at["step"] == ref[k, 2]
+        assert (a["pos"].shape[0], created - created_before) == (ref[k, 3], ref[k, 4] if k
+                                                                 else 0)
+        created_before = created
+    assert ref[1:4, 4].tolist() == [854, 854, 854]
 
 
 def test_inletmesh02_without_its_velocity_file_stops_naming_it(tmp_path):

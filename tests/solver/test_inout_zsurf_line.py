@@ -1,6 +1,7 @@
 """Calculated zsurf across a 3-D zone (inout_zsurf_line): the gauge columns where
-DualSPHysics v5.4 puts them, a non-uniform zone starting empty, and the column of a
-position on the device as on the host."""
+DualSPHysics v5.4 puts them, a non-uniform zone starting empty, the column of a
+position on the device as on the host, and the test of a height against zsurf (float32
+without non-uniform zones, float64 with them)."""
 
 import hashlib
 import os
@@ -10,14 +11,15 @@ import warp as wp
 
 from gencase.cli import default_name, generate
 from sphsolver.physics.inout import InOut
-from sphsolver.physics.inout_zsurf_line import ZsurfColumns, column_level, column_levels_np
+from sphsolver.physics.inout_zsurf_line import (ZsurfColumns, below_zsurf, column_level,
+                                                column_levels_np)
 
-DATA = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data", "dualsphysics",
-                    "sphere_rough_bed_dp20")
+DSPH = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data", "dualsphysics")
+DATA = os.path.join(DSPH, "sphere_rough_bed_dp20")
+VEL1 = os.path.join(DSPH, "examples", "inletmesh__01_Basic", "CaseJet3dMeshVel1_Def.xml")
 
 
-def rough_bed_inout():
-    xml = os.path.join(DATA, "case_dp20mm.xml")
+def rough_bed_inout(xml=os.path.join(DATA, "case_dp20mm.xml")):
     case = generate(xml)
     with open(xml, "rb") as f:
         data = case.case_data(default_name(xml), os.path.abspath(xml),
@@ -69,3 +71,45 @@ def test_column_of_a_position():
                                                                     device="cpu"), out],
               device="cpu")
     assert np.all(out.numpy() == -1.0)          # the inlet: uniform, its own level
+
+
+@wp.kernel
+def _below(cols: ZsurfColumns, z: int, pos: wp.array(dtype=wp.vec3d), uniform: wp.float64,
+           out: wp.array(dtype=wp.int32)):
+    i = wp.tid()
+    out[i] = int(below_zsurf(cols, z, pos[i], uniform))
+
+
+def _below_device(g, zone, pos, uniform):
+    out = wp.zeros(pos.shape[0], dtype=wp.int32, device="cpu")
+    wp.launch(_below, dim=pos.shape[0], inputs=[g.columns, zone, wp.array(
+        pos, dtype=wp.vec3d, device="cpu"), wp.float64(uniform), out], device="cpu")
+    return out.numpy().astype(bool)
+
+
+def test_height_below_zsurf_in_float32_without_nonuniform_zones():
+    """CaseJet3dMeshVel1 (one zone, fixed zsurf 0.3 m): heights within float32 rounding of
+    0.3 are below it (as DualSPHysics's float(z) <= Zsurf); the rough bed (an outlet with
+    14 columns): the height in float64 against the float32 column level, and the inlet's
+    uniform level in float64 too."""
+    _, io = rough_bed_inout(VEL1)
+    g = io.gauges
+    assert g.single
+    z = np.array([0.3, 0.30000000000000004, 0.3 + 1e-8, 0.3 + 1e-7, 0.29])
+    pos = np.stack([np.zeros(z.size), np.full(z.size, 1.0), z], axis=1)
+    want = np.array([True, True, True, False, True])
+    np.testing.assert_array_equal(g.below_at(0, pos, g.pull_columns(), 0.3), want)
+    np.testing.assert_array_equal(_below_device(g, 0, pos, 0.3), want)
+
+    _, io = rough_bed_inout()
+    g = io.gauges
+    assert not g.single
+    levels = np.full(14, 0.3)
+    g.push(np.array([0.3, 0.3]), levels)
+    want64 = np.array([True, True, True, False, True])     # against float32(0.3) = 0.30000001
+    pos[:, 0], pos[:, 1] = 1.2, 0.15
+    np.testing.assert_array_equal(g.below_at(1, pos, levels, 0.3), want64)
+    np.testing.assert_array_equal(_below_device(g, 1, pos, 0.3), want64)
+    uniform = np.array([True, False, False, False, True])    # the inlet: z <= 0.3 in float64
+    np.testing.assert_array_equal(g.below_at(0, pos, levels, 0.3), uniform)
+    np.testing.assert_array_equal(_below_device(g, 0, pos, 0.3), uniform)
