@@ -272,7 +272,8 @@ class InOut(InOutRecords):
             if z.velocity.analytic:
                 v = z.velocity.speed(pz, t)
                 if z.refilling == REFILL_SIMPLE_FULL:
-                    v = np.where(pz > np.float32(zs[i]), np.float32(0), v)
+                    above = pos[sel, 2] > np.float64(np.float32(zs[i]))
+                    v = np.where(above, np.float32(0), v)
                 vel[sel] = (v[:, None] * z.direction[None, :].astype(np.float32))
             elif z.velocity.mesh is not None:
                 vel[sel] = z.velocity.mesh.velocity(t, pos[sel], z.direction)

@@ -120,7 +120,8 @@ def buffer_analytic_kernel(pos: wp.array(dtype=wp.vec3d), zone: wp.array(dtype=w
     if z < 0:
         return
     pz = float(pos[i][2])
-    zs = float(column_level(columns, z, pos[i], wp.float64(zsurf[z])))
+    zs64 = column_level(columns, z, pos[i], wp.float64(zsurf[z]))
+    zs = float(zs64)
     if vel_on[z] == 1:
         a = c0[z]
         b = c1[z]
@@ -136,7 +137,8 @@ def buffer_analytic_kernel(pos: wp.array(dtype=wp.vec3d), zone: wp.array(dtype=w
             v0 = a[0] * pz * pz + a[1] * pz + a[2]
             v1 = b[0] * pz * pz + b[1] * pz + b[2]
         v = v0 + (v1 - v0) * tfrac[z]
-        if refilling[z] == 0 and pz > zs:
+        # the float32 level against the float64 height, as SetAnalyticalDataCpu
+        if refilling[z] == 0 and pos[i][2] > zs64:
             v = 0.0
         d = wp.vec3(direction[z])
         vel[i] = wp.vec3(v * d[0], v * d[1], v * d[2])
