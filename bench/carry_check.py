@@ -3,11 +3,13 @@
 A GPU machine with no package registry gets only what a call carries: the working tree
 (tracked and untracked-not-ignored files) plus the ignored paths named in the call.  Warp
 takes two calls (``bench/pack_warp.sh --xz``: .whl/site_00, site_01) or three (the wheel
-split: .whl/part_00..02); DualSPHysics's binaries (.oracle) ride with the first part, and
-each call is one of bench/README.md's table:
+split: .whl/part_00..02); DualSPHysics 5.0's binaries (.oracle) ride with the first part,
+the bench check's CPU result (.bench_cache) with the last, DualSPHysics 5.4's (.oracle54)
+with the first call after them; each call is one of bench/README.md's table:
 
-    call 1: the tree + .oracle + the first part          -> gpu_run.sh dsph
-    call 2 (and 3): the tree + the next part              -> dsph (13M) / card bench measure
+    call 1: the tree + .oracle + the first part           -> gpu_run.sh dsph
+    call 2 (and 3): the tree + the next part [+ .bench_cache] -> card bench inout
+    later: the tree + .oracle54                           -> dsphpaper8 paper8
     later calls: the tree alone (Warp stays installed while the machine is warm)
 
 This prints each call's size and exits 1 when one is over the limit or a part is missing.
@@ -48,16 +50,19 @@ def path_bytes(pattern: str) -> tuple[int, list[str]]:
 def main() -> int:
     tree = tree_bytes()
     oracle, _ = path_bytes(".oracle")
-    mpi, _ = path_bytes(".whl/mpi")
-    parts = path_bytes(".whl/part_0*")[1] or path_bytes(".whl/site_0*")[1]
+    extra_last = {p: path_bytes(p)[0] for p in (".whl/mpi", ".bench_cache") if path_bytes(p)[0]}
+    oracle54, _ = path_bytes(".oracle54")
+    parts = path_bytes(".whl/site_0*")[1] or path_bytes(".whl/part_0*")[1]
     calls = []
     for k, part in enumerate(parts):
         items = {"tree": tree, part: path_bytes(part)[0]}
         if k == 0:
             items[".oracle"] = oracle
-        if k == len(parts) - 1 and mpi:
-            items[".whl/mpi"] = mpi
+        if k == len(parts) - 1:
+            items.update(extra_last)
         calls.append((str(k + 1), items))
+    if oracle54:
+        calls.append(("dsphpaper8", {"tree": tree, ".oracle54": oracle54}))
     calls.append(("later", {"tree": tree}))
     bad = [] if len(parts) in (2, 3) else ["the Warp parts (bash bench/pack_warp.sh)"]
     if not oracle:

@@ -68,14 +68,14 @@ def read_run_out(path: str) -> dict:
     text = open(path, errors="replace").read()
 
     def number(pattern, cast=float):
-        m = re.search(pattern, text)
-        return cast(m.group(1)) if m else None
+        m = re.search(pattern, text)     # v5.4 writes thousands separators: 14,428
+        return cast(m.group(1).replace(",", "")) if m else None
 
-    row = {"particles": number(r"Particles of simulation \(initial\): (\d+)", int),
-           "steps": number(r"Steps of simulation\.*: (\d+)", int),
+    row = {"particles": number(r"Particles of simulation \(initial\): ([\d,]+)", int),
+           "steps": number(r"Steps of simulation\.*: ([\d,]+)", int),
            "runtime_s": number(r"Simulation Runtime\.*: ([\d.eE+-]+)"),
-           "gpu_memory_bytes": number(r"GPU Memory\.*: (\d+)", int),
-           "cpu_memory_bytes": number(r"CPU Memory\.*: (\d+)", int)}
+           "gpu_memory_bytes": number(r"GPU Memory\.*: ([\d,]+)", int),
+           "cpu_memory_bytes": number(r"CPU Memory\.*: ([\d,]+)", int)}
     card = re.search(r"NVIDIA[^\"\n]*", text)
     mode = re.search(r'RunMode="([^"]*)"', text)
     row["device"] = card.group(0).strip() if card else (mode.group(1) if mode else None)

@@ -13,14 +13,19 @@
 #            against a dam break of as many particles and the same h/dp (coefh 1.6)
 #   measure  measuretool: 11 x 201 points over 100 parts of 3 M particles
 #   paper8   the paper's case (cases/sphere_rough_bed) at dp 8 mm for 5 s, then the tools
-#            and the report; resumes the run in $GPU_RUN_WORK/paper8 left by an earlier call
+#            and the report; resumes the run in $GPU_RUN_WORK/paper8 left by an earlier call;
+#            a failed run leaves its last part in the results
+#   dsphpaper8  DualSPHysics 5.4 (GenCase 5.0 and DualSPHysics 5.4 in $ORACLE54_DIR, default
+#            .oracle54) on the same case at dp 8 mm for 5 s (bench/dsph_paper.py); needs no Warp
 #   paper4   the same at dp 4 mm (Table 1's coarsest), resumable over later calls
 #            (PAPER4_TMAX: the simulated time to reach in this call, default 5 s)
 #   paper2   dp 2 mm: gencase and 0.05 s of sphsolver, the wall time of 5 s estimated
 #   flume    the wave checks' 2-D piston flume (cases/piston_flume_checks, 26 s of waves) at
-#            dp 0.02 and 0.01 m, first- and second-order generation, and wave_checks.py on each
+#            dp 0.02 and 0.01 m, first- and second-order generation, the four runs at once
+#            (small 2-D cases leave the card mostly idle), and wave_checks.py on each; a run
+#            the limit stops keeps its Run.out and gauge files
 #   ranks    two MPI ranks on one GPU against one (needs .whl/mpi, bench/README.md)
-#   all      card dsph bench inout measure paper8 flume paper4 paper2
+#   all      card dsph bench inout measure dsphpaper8 paper8 flume paper4 paper2
 #
 # --device cpu runs the same commands on the CPU with tiny sizes and times, writing the same
 # files (tests/bench/test_gpu_run.py runs every stage so in CI).  Each stage runs under
@@ -40,9 +45,9 @@ case "$DEVICE" in cuda|cpu) ;; *) echo "gpu_run: --device cuda or cpu, not '$DEV
 STAGES=()
 for s in "$@"; do
     case "$s" in
-        all) STAGES+=(card dsph bench inout measure paper8 flume paper4 paper2) ;;
-        card|dsph|bench|inout|measure|paper8|flume|paper4|paper2|ranks) STAGES+=("$s") ;;
-        *) echo "gpu_run: unknown stage '$s' (card dsph bench inout measure paper8 flume paper4 paper2 ranks all)" >&2
+        all) STAGES+=(card dsph bench inout measure dsphpaper8 paper8 flume paper4 paper2) ;;
+        card|dsph|bench|inout|measure|dsphpaper8|paper8|flume|paper4|paper2|ranks) STAGES+=("$s") ;;
+        *) echo "gpu_run: unknown stage '$s' (card dsph bench inout measure dsphpaper8 paper8 flume paper4 paper2 ranks all)" >&2
            exit 2 ;;
     esac
 done
@@ -50,6 +55,7 @@ cd "$(dirname "$0")/.."
 OUTDIR=${OUT:-${GPU_RUN_OUT:-$PWD/gpu_out}}
 WORK=${GPU_RUN_WORK:-/tmp/gpu_run}
 ORACLE_DIR=${ORACLE_DIR:-$PWD/.oracle}
+ORACLE54_DIR=${ORACLE54_DIR:-$PWD/.oracle54}
 RESULTS="$WORK/results"
 mkdir -p "$OUTDIR" "$RESULTS"
 LOG="$OUTDIR/gpu_run.log"
@@ -61,31 +67,34 @@ cp -n .whl/site_0* .whl/part_0* "$WARP_PARTS/" 2>/dev/null
 if [ "$DEVICE" = cuda ]; then
     DSPH_ARGS=(--sizes "${DSPH_SIZES:-01M,04M,13M}" --mode gpu --tmax 0.1)
     BENCH_ARGS=(--sizes 1M,4M,13M --device cuda --steps 200 --warmup 20 --kernels
-                --kernel-steps 10 --check)
+                --kernel-steps 10 --check --check-reference "$PWD/.bench_cache/check_4K_100.npz")
     INOUT_DP=0.008; INOUT_ARGS=(--device cuda --steps 500 --warmup 50)
     MEASURE_ARGS=(--n-particles 3000000 --parts 100 --device cuda)
     PAPER8_ARGS=(--dp 0.008 --tmax 5 --tout 0.05 --device cuda)
+    DSPHPAPER8_ARGS=(--dp 0.008 --tmax 5 --tout 0.05 --mode gpu)
     PAPER4_ARGS=(--dp 0.004 --tmax "${PAPER4_TMAX:-5}" --tout 0.05 --device cuda)
     PAPER2=(0.002 0.05 0.025 cuda)
     FLUME_RUNS=(0.02:1 0.02:2 0.01:1 0.01:2); FLUME_TMAX=26; FLUME_PERIODS=10
     FLUME_PAIRS=(L2:5.653:6.359 L3:8.479:9.186 L4:11.306:12.012)
     RANKS_ARGS=(--numpy --sizes 1M,4M --ranks 1,2 --device cuda:0 --steps 100 --warmup 10)
     : "${CARD_LIMIT:=60}" "${DSPH_LIMIT:=420}" "${BENCH_LIMIT:=420}" "${MEASURE_LIMIT:=180}"
-    : "${INOUT_LIMIT:=240}" "${FLUME_LIMIT:=540}"
+    : "${INOUT_LIMIT:=240}" "${FLUME_LIMIT:=540}" "${DSPHPAPER8_LIMIT:=300}"
     : "${PAPER8_LIMIT:=540}" "${PAPER4_LIMIT:=540}" "${PAPER2_LIMIT:=300}" "${RANKS_LIMIT:=300}"
 else
     DSPH_ARGS=(--sizes 100K --mode cpu --tmax 0.001 --dp 0.03)
     BENCH_ARGS=(--sizes 100K --device cpu --steps 1 --warmup 1 --kernels --kernel-steps 1
-                --check --check-size 1K --check-steps 2)
+                --check --check-size 1K --check-steps 2
+                --check-reference "$WORK/bench_cache/check_1K_2.npz")
     INOUT_DP=0.02; INOUT_ARGS=(--device cpu --steps 2 --warmup 1)
     MEASURE_ARGS=(--n-particles 20000 --parts 2 --profiles 2 --points 11 --device cpu)
     PAPER8_ARGS=(--dp 0.02 --tmax 0.01 --tout 0.005 --device cpu)
+    DSPHPAPER8_ARGS=(--dp 0.02 --tmax 0.01 --tout 0.005 --mode cpu)
     PAPER4_ARGS=(--dp 0.02 --tmax "${PAPER4_TMAX:-0.02}" --tout 0.005 --device cpu)
     PAPER2=(0.02 0.002 0.001 cpu)
     FLUME_RUNS=(0.1:1); FLUME_TMAX=10.6; FLUME_PERIODS=2; FLUME_PAIRS=(L2:5.653:6.359)
     RANKS_ARGS=(--numpy --sizes 2K --ranks 1,2 --device cpu --steps 2 --warmup 1)
     : "${CARD_LIMIT:=120}" "${DSPH_LIMIT:=120}" "${BENCH_LIMIT:=400}" "${MEASURE_LIMIT:=300}"
-    : "${INOUT_LIMIT:=300}" "${FLUME_LIMIT:=400}"
+    : "${INOUT_LIMIT:=300}" "${FLUME_LIMIT:=400}" "${DSPHPAPER8_LIMIT:=120}"
     : "${PAPER8_LIMIT:=400}" "${PAPER4_LIMIT:=400}" "${PAPER2_LIMIT:=300}" "${RANKS_LIMIT:=300}"
 fi
 
@@ -109,6 +118,15 @@ stage_dsph() {
     [ -d "$ORACLE_DIR" ] || { echo "gpu_run: no DualSPHysics binaries in $ORACLE_DIR (bench/README.md)"; return 2; }
     "${PYTHON:-python3}" bench/dsph_perftest.py --oracle "$ORACLE_DIR" "${DSPH_ARGS[@]}" \
         --work "$WORK/dsph" --bin "$WORK/dsph/bin" --results "$RESULTS/dsph" --limit "$DSPH_LIMIT"
+}
+
+stage_dsphpaper8() {
+    [ -d "$ORACLE54_DIR" ] || { echo "gpu_run: no DualSPHysics 5.4 binaries in $ORACLE54_DIR (bench/README.md)"; return 2; }
+    "${PYTHON:-python3}" bench/dsph_paper.py --oracle "$ORACLE54_DIR" "${DSPHPAPER8_ARGS[@]}" \
+        --work "$WORK/dsphpaper8" --results "$RESULTS/dsphpaper8" --limit "$((DSPHPAPER8_LIMIT - 40))"
+    local rc=$?
+    rm -rf "$WORK/dsphpaper8/run/data" "$WORK/dsphpaper8/case"
+    return $rc
 }
 
 stage_bench() {
@@ -159,6 +177,9 @@ paper_run() {    # paper_run NAME run.sh-options...: the pipeline, resumed when 
         [ -f "$dir/$f" ] && cp "$dir/$f" "$RESULTS/$name/"
     done
     ls "$dir/data" > "$RESULTS/$name/parts.txt" 2>/dev/null
+    # a failed run: its last good part, to examine (and restart) on the CPU
+    [ "$rc" -ne 0 ] && [ -f "$dir/Run.json" ] && ! grep -q '"failure": null' "$dir/Run.json" &&
+        cp "$(ls "$dir"/data/Part_*.h5 | tail -n 1)" "$dir"/*.xml "$dir"/*.json "$RESULTS/$name/" 2>/dev/null
     return "$rc"
 }
 
@@ -186,23 +207,40 @@ EOF
     return $rc
 }
 
-stage_flume() {    # each run DP:ORDER in turn, so a limit still leaves the finished ones
-    local xml=cases/piston_flume_checks/PistonFlumeChecks2D_Def.xml run dp order dir res rc=0
+stage_flume() {    # the runs DP:ORDER at once; each keeps its files when the limit stops it
+    local run pids=() rc=0 pid
     python_env || return 1
     for run in "${FLUME_RUNS[@]}"; do
-        dp=${run%%:*}; order=${run##*:}; dir="$WORK/flume_${dp}_o${order}"
-        res="$RESULTS/flume/dp${dp}_order${order}"
-        rm -rf "$dir" "$res" && mkdir -p "$dir" "$res" &&
-        sed "s|<waveorder value=\"1\" />|<waveorder value=\"$order\" />|" "$xml" \
-            > "$dir/PistonFlumeChecks2D_Def.xml" &&
-        gencase "$dir/PistonFlumeChecks2D_Def.xml" "$dir/out" --dp "$dp" --quiet &&
-        sphsolver "$dir/out" --device "$DEVICE" --tmax "$FLUME_TMAX" --quiet &&
-        cp "$dir"/out/Run.out "$dir"/out/*.csv "$res/" &&
-        "$PYTHON" cases/piston_flume_checks/wave_checks.py "$dir/out" --height 0.05 \
-            --period 1.5 --depth 0.5 --ramp 1 --periods "$FLUME_PERIODS" \
-            --pairs "${FLUME_PAIRS[@]}" | tee "$res/checks.txt" || rc=1
-        rm -rf "$dir/out/data"
+        flume_run "${run%%:*}" "${run##*:}" > "$WORK/flume_${run/:/_o}.log" 2>&1 &
+        pids+=($!)
     done
+    trap 'true' TERM    # a TERM ends a wait early: wait again while the runs copy their files
+    for pid in "${pids[@]}"; do wait "$pid" || rc=1; done
+    wait
+    cat "$WORK"/flume_*.log
+    return $rc
+}
+
+flume_run() {     # flume_run DP ORDER: one run of stage_flume
+    local dp=$1 order=$2 xml=cases/piston_flume_checks/PistonFlumeChecks2D_Def.xml rc
+    local dir="$WORK/flume_${dp}_o${order}" res="$RESULTS/flume/dp${dp}_order${order}"
+    # at the stage's limit sphsolver gets SIGTERM and writes a last part; this shell waits
+    # for it and still copies its files
+    trap 'true' TERM
+    rm -rf "$dir" "$res" && mkdir -p "$dir" "$res" &&
+    sed "s|<waveorder value=\"1\" />|<waveorder value=\"$order\" />|" "$xml" \
+        > "$dir/PistonFlumeChecks2D_Def.xml" &&
+    gencase "$dir/PistonFlumeChecks2D_Def.xml" "$dir/out" --dp "$dp" --quiet || return 1
+    sphsolver "$dir/out" --device "$DEVICE" --tmax "$FLUME_TMAX" --quiet
+    rc=$?
+    cp "$dir"/out/Run.out "$dir"/out/Run.json "$dir"/out/*.csv "$res/" 2>/dev/null
+    [ "$rc" -eq 0 ] &&
+    "$PYTHON" cases/piston_flume_checks/wave_checks.py "$dir/out" --height 0.05 \
+        --period 1.5 --depth 0.5 --ramp 1 --periods "$FLUME_PERIODS" \
+        --pairs "${FLUME_PAIRS[@]}" | tee "$res/checks.txt"
+    [ "${PIPESTATUS[0]}" -eq 0 ] && [ "$rc" -eq 0 ] || rc=1
+    rm -rf "$dir/out/data"
+    [ "$rc" -eq 0 ] || echo "flume dp $dp order $order: sphsolver or wave_checks failed"
     return $rc
 }
 

@@ -300,8 +300,29 @@ def run_small(case, device, steps):
     return sim.snapshot(), float(tctl[0]), int(ictl[2])
 
 
-def device_check(n_target, steps, device):
-    """Max differences CPU vs ``device`` after ``steps`` steps of a small dam break."""
+def cpu_reference(case, steps, path=None):
+    """(snapshot, t, steps) of ``case`` after ``steps`` steps on the CPU; with ``path``: read
+    from that .npz when it holds the same particle count and steps, else computed and
+    written there (computed once on any x86-64 machine with the same Warp, it spares the
+    GPU machine the CPU run and the CPU kernels' compilation)."""
+    n = int(case.particles["pos"].shape[0])
+    if path and os.path.exists(path):
+        ref = np.load(path)
+        if int(ref["particles"]) == n and int(ref["steps_asked"]) == steps:
+            snap = {k: ref[k] for k in ("idp", "pos", "vel", "rho")}
+            return snap, float(ref["t"]), int(ref["steps"])
+    snap, t, done = run_small(case, "cpu", steps)
+    if path:
+        os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
+        np.savez_compressed(path + ".tmp.npz", particles=n, steps_asked=steps, t=t, steps=done,
+                            **{k: snap[k] for k in ("idp", "pos", "vel", "rho")})
+        os.replace(path + ".tmp.npz", path)
+    return snap, t, done
+
+
+def device_check(n_target, steps, device, reference=None):
+    """Max differences CPU vs ``device`` after ``steps`` steps of a small dam break
+    (``reference``: the CPU result's .npz, see :func:`cpu_reference`)."""
     import warp as wp
     dev = wp.get_device(device)
     case = numpy_dambreak(n_target)
@@ -309,7 +330,7 @@ def device_check(n_target, steps, device):
         print("check: the device is the CPU, compared with itself (the check's code path only)",
               flush=True)
     t0 = time.perf_counter()
-    a, ta, sa = run_small(case, "cpu", steps)
+    a, ta, sa = cpu_reference(case, steps, reference)
     b, tb, sb = run_small(case, str(dev), steps)
     dp = float(case.constants["dp"])
     vmax = max(float(np.abs(a["vel"]).max()), 1e-30)
@@ -527,6 +548,8 @@ def main(argv=None):
                     help="CPU vs CUDA on a small case first (max differences)")
     ap.add_argument("--check-size", default="4K")
     ap.add_argument("--check-steps", type=int, default=100)
+    ap.add_argument("--check-reference", default=None,
+                    help="the check's CPU result (.npz): read when it fits, else written")
     ap.add_argument("--cellmodes", default="half",
                     help="comma list of neighbour cell modes to time: half (side h, +-2 "
                          "cells; default) and/or full (side 2h, +-1)")
@@ -546,10 +569,11 @@ def main(argv=None):
     quiet_warp()
     device = pick_device(args.device)
     if args.check:
-        check = device_check(parse_size(args.check_size), args.check_steps, device)
+        check = device_check(parse_size(args.check_size), args.check_steps, device,
+                             args.check_reference)
         if args.json:
             print(json.dumps({"check": check}))
-    rows = bench_cases(args, device)
+    rows = bench_cases(args, device) if args.sizes else []     # --sizes '': the check only
     if not args.json and rows:
         print()
         print("| case | particles | cells | ns/particle-step | steps/s | B/particle (arrays) | "

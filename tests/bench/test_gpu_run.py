@@ -2,10 +2,11 @@
 the same files, at the smallest size, so that no script error is found on a GPU machine.
 
 The programs come from bench/gpu_env.sh (executables in a prefix of their own, importing this
-checkout), as on the GPU machine; Warp is the test environment's.  The dsph stage needs
-DualSPHysics's binaries (bench/README.md): it is skipped where there are none.
+checkout), as on the GPU machine; Warp is the test environment's.  The dsph and dsphpaper8
+stages need DualSPHysics's binaries (bench/README.md): they are skipped where there are none.
 """
 
+import json
 import os
 import re
 import subprocess
@@ -22,11 +23,20 @@ ORACLE_CANDIDATES = [os.environ.get("DSPH_ORACLE", ""), REPO / ".oracle",
 pytestmark = pytest.mark.slow
 
 
-def oracle_dir():
-    for candidate in ORACLE_CANDIDATES:
-        if candidate and (Path(candidate) / "GenCase_linux64.xz").exists():
+ORACLE54_CANDIDATES = [os.environ.get("DSPH54_ORACLE", ""), REPO / ".oracle54",
+                      REPO.parent / "shared" / "oracle" / "dualsphysics"]
+
+
+def oracle_dir(candidates=ORACLE_CANDIDATES, solver="DualSPHysics5.0_linux64.xz"):
+    for candidate in candidates:
+        if candidate and all((Path(candidate) / f).exists()
+                             for f in ("GenCase_linux64.xz", solver)):
             return str(candidate)
     return None
+
+
+def oracle54_dir():
+    return oracle_dir(ORACLE54_CANDIDATES, "DualSPHysics5.4_linux64.xz")
 
 
 @pytest.fixture(scope="module")
@@ -34,7 +44,8 @@ def gpu_run(tmp_path_factory):
     base = tmp_path_factory.mktemp("gpu_run")
     env = dict(os.environ, PYTHON=sys.executable, GPU_RUN_OUT=str(base / "out"),
                GPU_RUN_WORK=str(base / "work"), FLUMESPH_PREFIX=str(base / "prefix"),
-               WARP_PARTS=str(base / "warp_parts"), ORACLE_DIR=oracle_dir() or str(base / "none"))
+               WARP_PARTS=str(base / "warp_parts"), ORACLE_DIR=oracle_dir() or str(base / "none"),
+               ORACLE54_DIR=oracle54_dir() or str(base / "none"))
 
     def run(*stages, **extra_env):
         proc = subprocess.run(["bash", str(REPO / "bench" / "gpu_run.sh"), "--device", "cpu",
@@ -93,6 +104,21 @@ def test_dsph(gpu_run):
     particles, steps = int(row[0].split("|")[3]), int(row[0].split("|")[4])
     assert particles > 10_000 and steps >= 1
     assert "Simulation Runtime" in read_result(base, "dsph/dsph_Run_100K.out")
+
+
+def test_dsphpaper8_runs_dualsphysics_54_on_the_paper_case(gpu_run):
+    if oracle54_dir() is None:
+        pytest.skip("DualSPHysics 5.4's binaries are not here (bench/README.md)")
+    proc, base = gpu_run("dsphpaper8")
+    check_ok(proc, base, "dsphpaper8")
+    result = json.loads(read_result(base, "dsphpaper8/summary.json"))
+    # GenCase 5.0 builds the case as gencase does (tests/data/dualsphysics/sphere_rough_bed_dp20)
+    assert result["particles"] == 14428 and result["finished"] and result["steps"] >= 1
+    assert result["resolved_expressions"] == 10
+    times = [p["time"] for p in result["per_part"]]
+    assert times[0] == 0 and times[-1] == pytest.approx(0.01, abs=0.002)
+    assert result["per_part"][0]["new"] == 840          # the initial inlet buffer
+    assert "Simulation Runtime" in read_result(base, "dsphpaper8/Run.out")
 
 
 def test_bench(gpu_run):
