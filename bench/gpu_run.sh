@@ -12,6 +12,7 @@
 #   inout    the inlet/outlet's cost: the paper's case at 8 mm (inlet, outlet, rough bed)
 #            against a dam break of as many particles and the same h/dp (coefh 1.6)
 #   measure  measuretool: 11 x 201 points over 100 parts of 3 M particles
+#   mdbc     mDBC's extra pass against DBC on the 2-D still-water tank (bench/mdbc_bench.py)
 #   paper8   the paper's case (cases/sphere_rough_bed) at dp 8 mm for 5 s, then the tools
 #            and the report; resumes the run in $GPU_RUN_WORK/paper8 left by an earlier call;
 #            a failed run leaves its last part in the results
@@ -25,7 +26,7 @@
 #            (small 2-D cases leave the card mostly idle), and wave_checks.py on each; a run
 #            the limit stops keeps its Run.out and gauge files
 #   ranks    two MPI ranks on one GPU against one (needs .whl/mpi, bench/README.md)
-#   all      card dsph bench inout measure dsphpaper8 paper8 flume paper4 paper2
+#   all      card dsph bench inout measure mdbc dsphpaper8 paper8 flume paper4 paper2
 #
 # --device cpu runs the same commands on the CPU with tiny sizes and times, writing the same
 # files (tests/bench/test_gpu_run.py runs every stage so in CI).  Each stage runs under
@@ -45,9 +46,9 @@ case "$DEVICE" in cuda|cpu) ;; *) echo "gpu_run: --device cuda or cpu, not '$DEV
 STAGES=()
 for s in "$@"; do
     case "$s" in
-        all) STAGES+=(card dsph bench inout measure dsphpaper8 paper8 flume paper4 paper2) ;;
-        card|dsph|bench|inout|measure|dsphpaper8|paper8|flume|paper4|paper2|ranks) STAGES+=("$s") ;;
-        *) echo "gpu_run: unknown stage '$s' (card dsph bench inout measure dsphpaper8 paper8 flume paper4 paper2 ranks all)" >&2
+        all) STAGES+=(card dsph bench inout measure mdbc dsphpaper8 paper8 flume paper4 paper2) ;;
+        card|dsph|bench|inout|measure|mdbc|dsphpaper8|paper8|flume|paper4|paper2|ranks) STAGES+=("$s") ;;
+        *) echo "gpu_run: unknown stage '$s' (card dsph bench inout measure mdbc dsphpaper8 paper8 flume paper4 paper2 ranks all)" >&2
            exit 2 ;;
     esac
 done
@@ -70,6 +71,7 @@ if [ "$DEVICE" = cuda ]; then
                 --kernel-steps 10 --check --check-reference "$PWD/.bench_cache/check_4K_100.npz")
     INOUT_DP=0.008; INOUT_ARGS=(--device cuda --steps 500 --warmup 50)
     MEASURE_ARGS=(--n-particles 3000000 --parts 100 --device cuda)
+    MDBC_ARGS=(--dp 0.001 --warmup 20 --steps 500 --repeat 200 --device cuda)
     PAPER8_ARGS=(--dp 0.008 --tmax 5 --tout 0.05 --device cuda)
     DSPHPAPER8_ARGS=(--dp 0.008 --tmax 5 --tout 0.05 --mode gpu)
     PAPER4_ARGS=(--dp 0.004 --tmax "${PAPER4_TMAX:-5}" --tout 0.05 --device cuda)
@@ -78,7 +80,7 @@ if [ "$DEVICE" = cuda ]; then
     FLUME_PAIRS=(L2:5.653:6.359 L3:8.479:9.186 L4:11.306:12.012)
     RANKS_ARGS=(--numpy --sizes 1M,4M --ranks 1,2 --device cuda:0 --steps 100 --warmup 10)
     : "${CARD_LIMIT:=60}" "${DSPH_LIMIT:=420}" "${BENCH_LIMIT:=420}" "${MEASURE_LIMIT:=180}"
-    : "${INOUT_LIMIT:=240}" "${FLUME_LIMIT:=540}" "${DSPHPAPER8_LIMIT:=300}"
+    : "${INOUT_LIMIT:=240}" "${FLUME_LIMIT:=540}" "${DSPHPAPER8_LIMIT:=300}" "${MDBC_LIMIT:=180}"
     : "${PAPER8_LIMIT:=540}" "${PAPER4_LIMIT:=540}" "${PAPER2_LIMIT:=300}" "${RANKS_LIMIT:=300}"
 else
     DSPH_ARGS=(--sizes 100K --mode cpu --tmax 0.001 --dp 0.03)
@@ -87,6 +89,7 @@ else
                 --check-reference "$WORK/bench_cache/check_1K_2.npz")
     INOUT_DP=0.02; INOUT_ARGS=(--device cpu --steps 2 --warmup 1)
     MEASURE_ARGS=(--n-particles 20000 --parts 2 --profiles 2 --points 11 --device cpu)
+    MDBC_ARGS=(--dp 0.02 --warmup 2 --steps 3 --repeat 3 --device cpu)
     PAPER8_ARGS=(--dp 0.02 --tmax 0.01 --tout 0.005 --device cpu)
     DSPHPAPER8_ARGS=(--dp 0.02 --tmax 0.01 --tout 0.005 --mode cpu)
     PAPER4_ARGS=(--dp 0.02 --tmax "${PAPER4_TMAX:-0.02}" --tout 0.005 --device cpu)
@@ -94,7 +97,7 @@ else
     FLUME_RUNS=(0.1:1); FLUME_TMAX=10.6; FLUME_PERIODS=2; FLUME_PAIRS=(L2:5.653:6.359)
     RANKS_ARGS=(--numpy --sizes 2K --ranks 1,2 --device cpu --steps 2 --warmup 1)
     : "${CARD_LIMIT:=120}" "${DSPH_LIMIT:=120}" "${BENCH_LIMIT:=400}" "${MEASURE_LIMIT:=300}"
-    : "${INOUT_LIMIT:=300}" "${FLUME_LIMIT:=400}" "${DSPHPAPER8_LIMIT:=120}"
+    : "${INOUT_LIMIT:=300}" "${FLUME_LIMIT:=400}" "${DSPHPAPER8_LIMIT:=120}" "${MDBC_LIMIT:=300}"
     : "${PAPER8_LIMIT:=400}" "${PAPER4_LIMIT:=400}" "${PAPER2_LIMIT:=300}" "${RANKS_LIMIT:=300}"
 fi
 
@@ -242,6 +245,11 @@ flume_run() {     # flume_run DP ORDER: one run of stage_flume
     rm -rf "$dir/out/data"
     [ "$rc" -eq 0 ] || echo "flume dp $dp order $order: sphsolver or wave_checks failed"
     return $rc
+}
+
+stage_mdbc() {
+    python_env && mkdir -p "$RESULTS/mdbc" &&
+    "$PYTHON" bench/mdbc_bench.py "${MDBC_ARGS[@]}" | tee "$RESULTS/mdbc/mdbc_bench.txt"
 }
 
 stage_ranks() {

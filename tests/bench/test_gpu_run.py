@@ -137,6 +137,15 @@ def test_measure(gpu_run):
     assert '"parts": 2' in read_result(base, "measure/measuretool_bench.txt")
 
 
+def test_mdbc_times_each_slip_mode_against_dbc(gpu_run):
+    proc, base = gpu_run("mdbc")
+    check_ok(proc, base, "mdbc")
+    text = read_result(base, "mdbc/mdbc_bench.txt")
+    assert re.search(r"^DBC: [\d.]+ ms/step", text, re.M), text
+    for mode in (1, 2, 3):
+        assert re.search(rf"mDBC SlipMode {mode}: [\d.]+ ms/step .* correction pass alone", text)
+
+
 def test_paper8_runs_the_pipeline_to_the_report(gpu_run):
     proc, base = gpu_run("paper8")
     check_ok(proc, base, "paper8")
