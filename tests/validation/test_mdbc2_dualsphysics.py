@@ -7,7 +7,9 @@ with the normals written into the case by ``add_boundnor.py``.  Still water with
 there) and the 2-D dam break with SlipMode 2 and 3 (front within 1 % of the distance
 travelled; the two modes are 6 % apart at 0.3 s); the same dam break with NoPenetration
 (every fluid particle within 0.05 mm of DualSPHysics's at 0.4 s, where 20 of them moved
-more than 0.1 mm through the correction, one by 3.4 mm); a floating disc with normals.
+more than 0.1 mm through the correction, one by 3.4 mm); a floating disc with normals; the
+sloshing tank moved by mvrectsinu with SlipMode 2 and 3 (the force on its right wall within
+0.2 % of its largest value, where the two modes differ by 0.8 %).
 """
 
 import os
@@ -15,7 +17,9 @@ import os
 import numpy as np
 import pytest
 
-from test_mdbc_dualsphysics import dam_front, read_csv, run, still_metrics
+from sphsolver.io import list_parts, read_part
+
+from test_mdbc_dualsphysics import dam_front, read_csv, run, still_metrics, wall_force
 
 pytestmark = pytest.mark.validation
 
@@ -85,3 +89,27 @@ def test_floating_disc_with_normals(tmp_path):
         sunk, sunk_ref = 0.32 - a["pos"][body, 2].mean(), 0.32 - row[col]
         assert sunk == pytest.approx(sunk_ref, rel=0.01, abs=1e-6), a["time"]
     assert (0.32 - ref[-1, 5]) < 0.9 * (0.32 - ref[-1, col])
+
+
+@pytest.mark.parametrize("xml, slip, other", [
+    ("SloshNoSlip_Def.xml", 2, "SloshFreeSlip_dualsphysics54.csv"),
+    ("SloshFreeSlip_Def.xml", 3, "SloshNoSlip_dualsphysics54.csv")])
+def test_moving_tank_wall_force(tmp_path, xml, slip, other):
+    """The sloshing tank of ``mdbc_sloshing_2d`` (walls moved by mvrectsinu) with SlipMode 2
+    and 3: the force of the fluid on the right wall, part by part (every 0.02 s), within
+    0.2 % of its largest value; the two modes differ by 0.8 % there, SlipMode 1 by 8 %."""
+    out, parts = run(tmp_path, FOLDER, xml, "--tmax", "0.6", "--tout", "0.02")
+    assert f"mDBC (SlipMode {slip})" in open(out / "Run.out").read()
+    _, at = read_part(list_parts(out)[0])
+    consts = {"h": at["h"], "mass_fluid": at["mass_fluid"], "mass_bound": at["mass_bound"],
+              "cs0": at["cs0"], "visco": 0.05}
+    mine = dict((round(t, 3), fx) for t, fx, _ in wall_force(parts, consts, 12))
+    _, ref = read_csv(os.path.join(FOLDER, xml.replace("_Def.xml", "_dualsphysics54.csv")))
+    _, ref_other = read_csv(os.path.join(FOLDER, other))
+    keep = [i for i, t in enumerate(ref[:, 0]) if 0.01 < t <= 0.6 + 1e-6 and round(t, 3) in mine]
+    assert len(keep) >= 25
+    got = np.array([mine[round(ref[i, 0], 3)] for i in keep])
+    scale = np.abs(ref[keep, 1]).max()
+    assert scale > 200      # rho0 g H^2 / 2 = 196 N/m plus the sloshing
+    assert np.abs(got - ref[keep, 1]).max() <= 0.002 * scale
+    assert np.abs(got - ref_other[keep, 1]).max() > 0.005 * scale
