@@ -5,7 +5,8 @@ step 4; DualSPHysics v5.4 ``JSphInOut::ComputeStepFillingCpu``), on the host
 Every ``refillingrate`` steps (the 1st, the (1 + rate)th, ...: DualSPHysics's
 ``Nstep % RefillingRate == 0`` with its step count from 0), for each point p of a zone whose
 plane point p' = p + n dp/2 is at or below the zone's zsurf (its column's level for a
-non-uniform zsurf; in float32 or float64 as :func:`.inout_zsurf_line.below_zsurf`), the depth behind the plane
+non-uniform zsurf; in float32 or float64 as :func:`.inout_zsurf_line.below_zsurf`), the
+depth behind the plane
 
     d_max = max_j ( d_j + sqrt(dp^2 - l_j^2) )                               [m]
 

@@ -30,9 +30,11 @@ position with the float32 level (``JSphInOut::ComputeStepCpu``, ``ComputeStepFil
 once a zone is non-uniform it flags every particle and refilling point of every zone
 against its level apart (``ComputeZsurfokPartCpu``, ``ComputeZsurfokPtosCpu``), taken here
 in float64, the test that gives DualSPHysics's particle counts on the rough-bed case
-(tests/validation/test_rough_bed_dualsphysics.py).  A non-uniform zone starts with no buffer particle: v5.4 counts the initial
-points below zsurf only for a uniform zsurf (``ComputeActivePoints``), so its buffer is
-filled by refilling.  Levels in m, positions in m.
+(tests/validation/test_rough_bed_dualsphysics.py).
+
+A non-uniform zone starts with no buffer particle: v5.4 counts the initial points below
+zsurf only for a uniform zsurf (``ComputeActivePoints``), so its buffer is filled by
+refilling.  Levels in m, positions in m.
 """
 
 from __future__ import annotations
