@@ -46,11 +46,14 @@ def test_initial_buffer_equals_dualsphysics(name):
     np.testing.assert_allclose(got[o], ref, rtol=0, atol=1e-7)
 
 
-@pytest.mark.parametrize("name", ["CaseJet3dMeshVel1"])
-def test_buffer_velocity_equals_dualsphysics(name):
+@pytest.mark.parametrize("name, varying, across", [("CaseJet3dMeshVel1", (0,), True),
+                                                   ("CaseJet3dMeshVelDir", (0, 1, 2), False)])
+def test_buffer_velocity_equals_dualsphysics(name, varying, across):
     """DualSPHysics's buffer particles (positions, velocities) at its part times: the
     velocity the zone imposes there from the mesh data is DualSPHysics's to 1e-6 m/s
-    (positions stored in float32 in the parts)."""
+    (positions stored in float32 in the parts): Vel1 a speed along +x varying in time and
+    across the zone, VelDir three components turning from +x (4 m/s up to 1 s) towards
+    (1, 1, 0) and (1, 1, 1) between 1 and 2 s."""
     _data, io = _inout(BASIC / f"{name}_Def.xml")
     z = io.zones[0]
     ref = np.loadtxt(REF / f"{name}_buffer.csv", delimiter=";", skiprows=1)
@@ -61,9 +64,10 @@ def test_buffer_velocity_equals_dualsphysics(name):
         want = r[:, 6:9]
         got = z.velocity.mesh.velocity(float(r[0, 1]), r[:, 3:6], z.direction)
         np.testing.assert_allclose(got, want, rtol=0, atol=1e-6)
-    # the data varies in time and across the zone in the compared parts
+    # each compared component varies over the parts; Vel1's also across the zone
+    assert all(np.ptp(ref[:, 6 + c]) > 0.1 for c in varying)
     last = ref[ref[:, 0] == parts[-1]]
-    assert np.ptp(last[:, 6:9], axis=0).max() > 0.1
+    assert (np.ptp(last[:, 6:9], axis=0).max() > 0.1) == across
 
 
 @pytest.mark.validation
