@@ -71,18 +71,22 @@ def test_buffer_velocity_equals_dualsphysics(name, varying, across):
 
 
 @pytest.mark.validation
-def test_created_particles_per_part_equal_dualsphysics(tmp_path):
-    """CaseJet3dMeshVel1 over 0.3 s (advanced refilling below the fixed zsurf 0.3 m): the
-    same steps, part times, particles and inlet particles created per part (854 = 2
-    layers of the 7 x 61 points: the row at z = 0.3 m refills, its float32 height equal
-    to the float32 zsurf) as DualSPHysics 5.4.355."""
+@pytest.mark.parametrize("name, tmax, per_part", [("CaseJet3dMeshVel1", 0.3, 854),
+                                                  ("CaseJet3dMeshZsurf", 0.1, 2562)])
+def test_created_particles_per_part_equal_dualsphysics(tmp_path, name, tmax, per_part):
+    """The same steps, part times, particles and inlet particles created per part as
+    DualSPHysics 5.4.355: CaseJet3dMeshVel1 over 0.3 s (advanced refilling below the
+    fixed zsurf 0.3 m; 854 = 2 layers of the 7 x 61 points: the row at z = 0.3 m refills,
+    its float32 height equal to the float32 zsurf) and CaseJet3dMeshZsurf over 0.1 s (the
+    zsurf from mesh data in 61 columns, 0.3 m in each up to 0.5 s; 2562 = 6 layers of the
+    427 points: the row at z = 0.3 m is below its column's float32 level)."""
     from sphsolver.run import run_case
-    data, _io = _inout(BASIC / "CaseJet3dMeshVel1_Def.xml")
-    ref = np.loadtxt(REF / "CaseJet3dMeshVel1_counts.csv", delimiter=";", skiprows=1)
-    code, _ = run_case(str(tmp_path), data, "cpu", {}, quiet=True, tmax=0.3, tout=0.1)
+    data, _io = _inout(BASIC / f"{name}_Def.xml")
+    ref = np.loadtxt(REF / f"{name}_counts.csv", delimiter=";", skiprows=1)
+    code, _ = run_case(str(tmp_path), data, "cpu", {}, quiet=True, tmax=tmax, tout=0.1)
     assert code == 0
     parts = list_parts(tmp_path)
-    assert len(parts) == 4
+    assert len(parts) == round(tmax / 0.1) + 1
     created_before = 0
     for k, path in enumerate(parts):
         a, at = read_part(path)
@@ -92,7 +96,7 @@ def test_created_particles_per_part_equal_dualsphysics(tmp_path):
         assert (a["pos"].shape[0], created - created_before) == (ref[k, 3], ref[k, 4] if k
                                                                  else 0)
         created_before = created
-    assert ref[1:4, 4].tolist() == [854, 854, 854]
+    assert ref[1:len(parts), 4].tolist() == [per_part] * (len(parts) - 1)
 
 
 def test_inletmesh02_without_its_velocity_file_stops_naming_it(tmp_path):
