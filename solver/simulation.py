@@ -199,9 +199,6 @@ class Simulation:
         self.n0 = int(parts["pos"].shape[0])
         self.nbound = int(np.sum(np.asarray(parts["type"]) < 2))
         self.nfluid0 = self.n0 - self.nbound
-        if self.floating is not None:      # <linearvelini>/<angularvelini>
-            parts = dict(parts, vel=np.array(parts["vel"], np.float32))
-            self.floating.initial_velocities(parts)
         self._allocate(max(self.n0, 1))
         self._upload(parts)
 

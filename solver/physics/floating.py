@@ -31,6 +31,11 @@ Per body, after each update (Symplectic: predictor with dt/2, corrector with dt;
 So the body's centre (and its particles) move with the velocity at t^n over the step, as
 DualSPHysics does: a free fall from rest gives V_n = g t_n and
 z_n - z_0 = sum_k dt_k V_k = g (t_n^2 - sum_k dt_k^2)/2 (first order in dt, not g t^2/2).
+The particles start with the velocities of the case (GenCase writes 0), whatever
+``linearvelini``/``angularvelini`` give V^0, W^0: over the first step they stay where they
+are while the centre moves with V^0, as in DualSPHysics v5.4 (a disc spun with
+``angularvelini`` does not turn in step 1; with ``linearvelini`` U its particles lag its
+centre by U dt_1 from then on).
 ``FtPause`` [s]: bodies are frozen while t^n < FtPause.
 
 Imposed velocities (``<linearvel>``, ``<angularvel>``; JSphCpuSingle::FtApplyImposedVel):
@@ -49,7 +54,7 @@ nearest periodic image, so a body crossing a periodic limit moves on unchanged.
 Units SI.  Not supported (exit 2, naming the tag): ``<linearforce>``, ``<angularforce>``
 (imposed forces), RigidAlgorithm other
 than 1 (DEM/Chrono), MPI ranks (a body's sums need all of its particles).
-``<linearvelini>``/``<angularvelini>`` set the initial V, W and the particles' velocities.
+``<linearvelini>``/``<angularvelini>`` set the initial V, W (not the particles' velocities).
 
 GPU shape: every kernel reads dt, t and the halt flag from the device control words; per
 body one thread sums its particles (through ``ridp``, the particle index of each floating
@@ -582,17 +587,6 @@ class Floating:
             imposed=wp.array(np.array(rows, np.int32), dtype=wp.vec4i, device=dev),
             imp_times=wp.array(table[:, 0].copy(), dtype=wp.float64, device=dev),
             imp_values=wp.array(table[:, 1:].copy(), dtype=wp.vec3d, device=dev))
-
-    def initial_velocities(self, parts: dict):
-        """Particle velocities V0 + W0 x (x - c) of bodies with linearvelini/angularvelini
-        (host arrays sorted as the case; changed in place)."""
-        idp = np.asarray(parts["idp"])
-        for b in self.bodies:
-            if not (np.any(b.vel0) or np.any(b.omega0)):
-                continue
-            sel = (idp >= b.begin) & (idp < b.begin + b.count)
-            r = np.asarray(parts["pos"])[sel] - b.center
-            parts["vel"][sel] = (b.vel0 + np.cross(b.omega0, r)).astype(np.float32)
 
     def launch(self, sim, predictor: bool):
         """After the integrator's update (Symplectic predictor: dt/2; corrector, Verlet: dt)."""

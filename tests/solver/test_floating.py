@@ -107,42 +107,42 @@ def test_free_fall_follows_dualsphysics_discrete_solution(tmp_path, algo):
 
 def test_torque_free_rotation_keeps_angular_momentum(tmp_path):
     """No gravity, no fluid: a body spun with <angularvelini> about y and moving with
-    <linearvelini> keeps omega (2-D: L = I_yy w_y) and V; its particles follow the rigid
-    motion x(t) = c0 + V t + R_y(w t) (x0 - c0) (to the first-order drift of the update)."""
-    w0, v0 = 2.0, (0.1, 0.0, 0.05)
+    <linearvelini> keeps omega (2-D: L = I_yy w_y) and V; as in DualSPHysics its particles
+    start at rest (GenCase's velocities) and stay put over the first step while its centre
+    moves with V, then follow the rigid motion x(t) = c0 + V (t - dt) + R_y(w (t - dt))
+    (x0 - c0) (to the first-order drift of the update), c(t) = c0 + V t."""
+    w0, v0, dt = 2.0, (0.1, 0.0, 0.05), 2e-4
     kids = [XmlNode(tag="angularvelini", attrib={"x": "0", "y": repr(w0), "z": "0"}),
             XmlNode(tag="linearvelini", attrib={"x": repr(v0[0]), "y": "0", "z": repr(v0[2])})]
     case = body_case(fluid=False, walls=False, body_n=(5, 3), rhob=800.0, gravity=(0, 0, 0),
-                     floating_children=kids, params={"DtFixed": 2e-4, "DtIni": 2e-4},
+                     floating_children=kids, params={"DtFixed": dt, "DtIni": dt},
                      domain=([-1.0, -1.0, -1.0], [1.0, 1.0, 1.0]))
     assert cb.run_cli(case, tmp_path, "--tmax", "0.2", "--tout", "0.1") == 0
     (a0, at0), _, (a1, at1) = parts_of(tmp_path)
     p0, vel0 = body_rows(a0)
     c0 = at0["floating_center"][0]
-    # the initial particle velocities are the rigid ones
+    np.testing.assert_allclose(vel0, 0.0)                  # GenCase's, not V0 + W0 x r
+    np.testing.assert_allclose(at0["floating_fomega"][0], [0, w0, 0])
     r0 = p0 - c0
-    np.testing.assert_allclose(vel0, v0 + np.cross([0, w0, 0], r0), atol=1e-6)
-    t = at1["time"]
+    t = at1["time"] - dt                            # the first step does not move the particles
     np.testing.assert_allclose(at1["floating_fomega"][0], [0, w0, 0], rtol=1e-5, atol=1e-6)
     np.testing.assert_allclose(at1["floating_fvel"][0], v0, rtol=1e-5, atol=1e-7)
-    np.testing.assert_allclose(at1["floating_center"][0], c0 + np.array(v0) * t, atol=1e-9)
+    np.testing.assert_allclose(at1["floating_center"][0], c0 + np.array(v0) * at1["time"],
+                               atol=1e-9)
     th = w0 * t
     # DualSPHysics's angles: the rotation is about +y: x' = x cos + z sin, z' = -x sin + z cos
     rot = np.array([[np.cos(th), 0, np.sin(th)], [0, 1, 0], [-np.sin(th), 0, np.cos(th)]])
     expect = c0 + np.array(v0) * t + r0 @ rot.T
-    p1, _ = body_rows(a1)
+    p1, v1 = body_rows(a1)
     assert np.abs(p1 - p0).max() > 0.02                      # it did turn
     np.testing.assert_allclose(p1, expect, atol=2e-5)
-    np.testing.assert_allclose(at1["floating_angles"][0], [0, th, 0], rtol=5e-5, atol=1e-7)
-    # the body's angular momentum I_yy w_y is kept exactly (no torque); the particles' one,
-    # sum m r x v about the centre, grows by DualSPHysics's first-order update of the
-    # positions (x += dt v^n: |r|^2 grows by (1 + (w dt)^2) per step), and by nothing else
-    m = at1["floating_mass"][0] / len(p1)
-    _, v1 = body_rows(a1)
-    L0 = m * np.cross(p0 - c0, vel0).sum(0)
-    L1 = m * np.cross(p1 - at1["floating_center"][0], v1).sum(0)
-    grow = (1.0 + (w0 * 2e-4) ** 2) ** at1["step"]
-    np.testing.assert_allclose(L1, L0 * grow, rtol=1e-5, atol=1e-12)
+    np.testing.assert_allclose(at1["floating_angles"][0], [0, w0 * at1["time"], 0], rtol=5e-5,
+                               atol=1e-7)
+    # the body's angular momentum I_yy w_y is kept exactly (no torque: fomega above); the
+    # particles carry the rigid velocity about the body's centre
+    c1, V1, W1 = (np.asarray(at1[k][0], np.float64) for k in
+                  ("floating_center", "floating_fvel", "floating_fomega"))
+    np.testing.assert_allclose(v1, V1 + np.cross(W1, p1 - c1), atol=2e-6)
 
 
 def test_total_momentum_with_fluid_is_conserved(tmp_path):
@@ -440,7 +440,8 @@ def channel_case(dp=0.02, length=0.56, depth=0.2, body_lo=(0.44, 0.0, 0.08), bod
 def test_imposed_velocity_across_periodic_limit(tmp_path):
     """A periodic channel (x): a body moving with its imposed velocity U (linearvelini = U)
     crosses the periodic limit; its centre is c0 + U t exactly (wrapped by the period) and its
-    particles keep their rigid shape about it."""
+    particles keep their rigid shape, U dt_1 behind it (they start at rest, as GenCase writes
+    them, and stay put over the first step, dt_1, as in DualSPHysics)."""
     U, dp, length = 0.5, 0.02, 0.56
     kids = [XmlNode(tag="linearvelini", attrib={"x": repr(U), "y": "0", "z": "0"}),
             XmlNode(tag="linearvel", children=[XmlNode(tag="vel", attrib={
@@ -454,6 +455,7 @@ def test_imposed_velocity_across_periodic_limit(tmp_path):
     c0 = np.asarray(at0["floating_center"][0])
     p0 = body_rows(a0)[0]
     xlo = -dp / 2                       # the periodic domain: particle extent + dp/2
+    dt1 = float(at0["dt"])
     for a, at in parts[1:]:
         c = at["floating_center"][0]
         want = c0[0] + U * at["time"]
@@ -462,6 +464,6 @@ def test_imposed_velocity_across_periodic_limit(tmp_path):
         np.testing.assert_allclose(c[2], c0[2], atol=1e-12)
         p = body_rows(a)[0]
         d = (p[:, 0] - c[0] + 0.5 * length) % length - 0.5 * length
-        np.testing.assert_allclose(np.sort(d), np.sort(p0[:, 0] - c0[0]), atol=1e-9)
+        np.testing.assert_allclose(np.sort(d), np.sort(p0[:, 0] - c0[0]) - U * dt1, atol=1e-9)
         np.testing.assert_allclose(np.sort(p[:, 2]), np.sort(p0[:, 2]), atol=1e-9)
     assert c[0] < c0[0]                 # it crossed the limit

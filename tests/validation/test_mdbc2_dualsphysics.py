@@ -9,7 +9,8 @@ travelled; the two modes are 6 % apart at 0.3 s); the same dam break with NoPene
 (every fluid particle within 0.05 mm of DualSPHysics's at 0.4 s, where 20 of them moved
 more than 0.1 mm through the correction, one by 3.4 mm); a floating disc with normals; the
 sloshing tank moved by mvrectsinu with SlipMode 2 and 3 (the force on its right wall within
-0.2 % of its largest value, where the two modes differ by 0.8 %).
+0.2 % of its largest value, where the two modes differ by 0.8 %); a floating disc spun by
+angularvelini (its rotation within 1e-4 rad: its normals turn with it).
 """
 
 import os
@@ -89,6 +90,41 @@ def test_floating_disc_with_normals(tmp_path):
         sunk, sunk_ref = 0.32 - a["pos"][body, 2].mean(), 0.32 - row[col]
         assert sunk == pytest.approx(sunk_ref, rel=0.01, abs=1e-6), a["time"]
     assert (0.32 - ref[-1, 5]) < 0.9 * (0.32 - ref[-1, col])
+
+
+def disc_motion(idp, pos, first, count, ref_angles=None):
+    """(mean x, mean z [m], per-particle angle about that point [rad]) of the body particles
+    ids [first, first + count); with ``ref_angles`` (part 0's), the mean rotation since then
+    over the particles farther than 0.015 m from the mean point instead of the angles."""
+    order = np.argsort(idp)
+    sel = (idp[order] >= first) & (idp[order] < first + count)
+    xz = pos[order][sel][:, [0, 2]].astype(np.float64)
+    rel = xz - xz.mean(axis=0)
+    ang = np.arctan2(rel[:, 1], rel[:, 0])
+    if ref_angles is None:
+        return xz.mean(axis=0), ang
+    far = np.linalg.norm(rel, axis=1) > 0.015
+    return xz.mean(axis=0), float(np.angle(np.exp(1j * (ang - ref_angles)))[far].mean())
+
+
+def test_spun_floating_disc_turns_its_normals(tmp_path):
+    """A submerged floating disc (FloatSpin_Def.xml: rhopbody 500, normals from
+    <boundnormal_cylinder>, SlipMode 2) spun by <angularvelini> 8 rad/s: it turns 0.30 rad by
+    0.2 s while the water slows it; its rotation follows DualSPHysics 5.4's within 1e-4 rad
+    and its centre within 2e-6 m.  With normals that do not turn with the body the rotation is
+    1.8e-3 rad off by 0.2 s, with the particles started at the rigid velocities (not at rest,
+    as GenCase writes them) 6.4e-3 rad."""
+    out, parts = run(tmp_path, FOLDER, "FloatSpin_Def.xml", "--tmax", "0.2", "--tout", "0.01")
+    assert "mDBC (SlipMode 2)" in open(out / "Run.out").read()
+    _, ref = read_csv(os.path.join(FOLDER, "FloatSpin_dualsphysics54.csv"))
+    assert len(parts) == len(ref) == 21
+    _, angles0 = disc_motion(parts[0]["idp"], parts[0]["pos"], 219, 37)
+    for a, (t, cx, cz, turned) in zip(parts, ref):
+        assert a["time"] == pytest.approx(t, abs=1e-5)
+        centre, angle = disc_motion(a["idp"], a["pos"], 219, 37, angles0)
+        np.testing.assert_allclose(centre, [cx, cz], rtol=0, atol=2e-6)
+        assert angle == pytest.approx(turned, abs=1e-4), t
+    assert ref[-1, 3] > 0.25
 
 
 @pytest.mark.parametrize("xml, slip, other", [
