@@ -10,7 +10,8 @@ travelled; the two modes are 6 % apart at 0.3 s); the same dam break with NoPene
 more than 0.1 mm through the correction, one by 3.4 mm); a floating disc with normals; the
 sloshing tank moved by mvrectsinu with SlipMode 2 and 3 (the force on its right wall within
 0.2 % of its largest value, where the two modes differ by 0.8 %); a floating disc spun by
-angularvelini (its rotation within 1e-4 rad: its normals turn with it).
+angularvelini (its rotation within 1e-4 rad: its normals turn with it); still water with the
+Verlet step, SlipMode 2 and 3 (pressures and gaps within 0.1 %, boundary densities).
 """
 
 import os
@@ -149,3 +150,31 @@ def test_moving_tank_wall_force(tmp_path, xml, slip, other):
     assert scale > 200      # rho0 g H^2 / 2 = 196 N/m plus the sloshing
     assert np.abs(got - ref[keep, 1]).max() <= 0.002 * scale
     assert np.abs(got - ref_other[keep, 1]).max() > 0.005 * scale
+
+
+@pytest.mark.parametrize("xml, slip", [("StillNoSlipVerlet_Def.xml", 2),
+                                       ("StillFreeSlipVerlet_Def.xml", 3)])
+def test_still_water_verlet(tmp_path, xml, slip):
+    """The still-water tank with SlipMode 2 and 3 and the Verlet step (StepAlgorithm 1):
+    pressure by depth and the wall gaps within 0.1 % of DualSPHysics 5.4's (the two modes are
+    1.6 % apart at 0.20 m depth), the boundary particles' densities at the last part within
+    0.006 kg/m^3 (the modes: up to 0.018 apart; up to 3.1 above rho0)."""
+    out, parts = run(tmp_path, FOLDER, xml, "--tmax", "0.3")
+    log = open(out / "Run.out").read()
+    assert f"mDBC (SlipMode {slip})" in log and "Verlet" in log
+    mine = still_metrics(parts, 0.2, 0.3)
+    head, ref = read_csv(os.path.join(FOLDER, "still_water_verlet_dualsphysics54.csv"))
+    rows = {int(r[0]): dict(zip(head[1:], r[1:])) for r in ref}
+    for k, v in rows[slip].items():
+        assert mine[k] == pytest.approx(v, rel=0.001), k
+    other = rows[5 - slip]
+    assert max(abs(mine[k] / other[k] - 1) for k in other) > 0.005
+    _, rho = read_csv(os.path.join(FOLDER, "still_water_verlet_boundary_rho_dualsphysics54.csv"))
+    last = parts[-1]
+    order = np.argsort(last["idp"])
+    bound = last["type"][order] < 2
+    np.testing.assert_array_equal(last["idp"][order][bound], rho[:, 0])
+    got = last["rho"][order][bound].astype(np.float64)
+    col = 1 if slip == 2 else 2
+    assert np.abs(got - rho[:, col]).max() <= 0.006
+    assert np.abs(got - rho[:, 3 - col]).max() > 0.006
