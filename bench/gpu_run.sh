@@ -10,7 +10,7 @@
 #   bench    sphsolver on the same XMLs (gencase) with the CPU-vs-CUDA check, per-phase and
 #            per-kernel times, memory per particle (bench/solver_bench.py)
 #   inout    the inlet/outlet's cost: the paper's case at 8 mm (inlet, outlet, rough bed)
-#            against a dam break of as many particles and the same h/dp (coefh 1.6)
+#            against the same case with its <inout> block switched off
 #   measure  measuretool: 11 x 201 points over 100 parts of 3 M particles
 #   mdbc     mDBC's extra pass against DBC on the 2-D still-water tank (bench/mdbc_bench.py)
 #   paper8   the paper's case (cases/sphere_rough_bed) at dp 8 mm for 5 s, then the tools
@@ -138,21 +138,19 @@ stage_bench() {
 }
 
 stage_inout() {
-    local dir="$RESULTS/inout" n
+    local dir="$RESULTS/inout" xml=cases/sphere_rough_bed/case.xml
     python_env && mkdir -p "$dir" &&
-    "$PYTHON" bench/solver_bench.py --xml cases/sphere_rough_bed/case.xml --dp "$INOUT_DP" \
-        "${INOUT_ARGS[@]}" --json > "$dir/paper_case.json" &&
-    n=$("$PYTHON" -c 'import json,sys; print(json.load(open(sys.argv[1]))[0]["particles"])' \
-        "$dir/paper_case.json") &&
-    "$PYTHON" bench/solver_bench.py --numpy --total --sizes "$n" --coefh 1.6 "${INOUT_ARGS[@]}" \
-        --json > "$dir/same_size.json" &&
-    "$PYTHON" - "$dir/paper_case.json" "$dir/same_size.json" <<'EOF' | tee "$dir/inout_cost.txt"
+    "$PYTHON" bench/solver_bench.py --xml "$xml" --dp "$INOUT_DP" "${INOUT_ARGS[@]}" \
+        --json > "$dir/paper_case.json" &&
+    "$PYTHON" bench/solver_bench.py --xml "$xml" --dp "$INOUT_DP" --without-inout \
+        "${INOUT_ARGS[@]}" --json > "$dir/same_case_without_inout.json" &&
+    "$PYTHON" - "$dir/paper_case.json" "$dir/same_case_without_inout.json" <<'EOF' | tee "$dir/inout_cost.txt"
 import json, sys
 paper, plain = (json.load(open(p))[0] for p in sys.argv[1:3])
 for r in (paper, plain):
     print(f"{r['card']}: {r['case']}: {r['particles']} particles, {r['steps']} steps, "
           f"{r['ns_per_particle_step']:.2f} ns/particle-step, CUDA graph {r['cuda_graph']}")
-print(f"inlet/outlet case / same size and h/dp without: "
+print(f"inlet/outlet case / the same case without its zones: "
       f"{paper['ns_per_particle_step'] / plain['ns_per_particle_step']:.2f}x (target <= 2x)")
 EOF
 }

@@ -13,12 +13,14 @@ mempool).  Nothing is asserted.
     python bench/solver_bench.py --numpy --sizes 1M,4M,13M --kernels --check   # the GPU run
 
 ``--xml CASE.xml --dp DP``: that case (built by gencase at that dp) instead of the perftest's;
-``--coefh C``: the numpy dam break with h = C sqrt(3) dp (default 2/sqrt(3): h = 2 dp).  The
-inlet/outlet cost is measured so: the paper's case at 8 mm against a dam break of as many
-particles and the same h/dp (``bench/gpu_run.sh inout``):
+``--without-inout``: with its ``<inout>`` block switched off (the zones' particles stay
+fluid); ``--coefh C``: the numpy dam break with h = C sqrt(3) dp (default 2/sqrt(3): h = 2
+dp).  The inlet/outlet cost is measured so: the paper's case at 8 mm against the same case
+without its zones (the same particles, h/dp, shifting, viscosity and DDT:
+``bench/gpu_run.sh inout``):
 
     python bench/solver_bench.py --xml cases/sphere_rough_bed/case.xml --dp 0.008 --steps 200
-    python bench/solver_bench.py --numpy --total --sizes 181K --coefh 1.6 --steps 200
+    python bench/solver_bench.py --xml cases/sphere_rough_bed/case.xml --dp 0.008 --steps 200 --without-inout
 
 ``--kernels``: after the timed (graph) steps, ``--kernel-steps`` more steps without the graph,
 timed per phase (host synchronisation around each: interaction, division (keys, radix sort,
@@ -501,7 +503,12 @@ def build_case(args, size, work):
     if xml:
         try:
             case = gencase_case(xml, work, args.dp)
-            return case, os.path.basename(xml) + (f" dp {args.dp:g}" if args.dp else "")
+            name = os.path.basename(xml) + (f" dp {args.dp:g}" if args.dp else "")
+            if args.without_inout and case.blocks and "inout" in case.blocks:
+                inout = case.blocks["inout"]
+                inout.attrib = dict(inout.attrib, active="false")
+                name += " without inout"
+            return case, name
         except Exception as exc:   # gencase missing or failing: fall back
             if args.xml:
                 raise
@@ -539,6 +546,8 @@ def main(argv=None):
                     help="--numpy sizes count walls and fluid (default: the fluid)")
     ap.add_argument("--xml", help="time this case XML (gencase) instead of the perftest's")
     ap.add_argument("--dp", type=float, help="with --xml: the dp to build it at")
+    ap.add_argument("--without-inout", action="store_true",
+                    help="with --xml: the case's <inout> block switched off")
     ap.add_argument("--stable", action="store_true", help="64-bit (cell, idp) sort keys")
     ap.add_argument("--json", action="store_true")
     ap.add_argument("--kernels", action="store_true",

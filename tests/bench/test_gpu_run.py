@@ -178,15 +178,16 @@ def test_ranks(gpu_run):
     assert "| 2K | 1 |" in table and "| 2K | 2 |" in table
 
 
-def test_inout_compares_the_paper_case_with_a_plain_case_of_its_size(gpu_run):
+def test_inout_compares_the_paper_case_with_itself_without_zones(gpu_run):
     proc, base = gpu_run("inout")
     check_ok(proc, base, "inout")
     text = read_result(base, "inout/inout_cost.txt")
     rows = re.findall(r": (\d+) particles, (\d+) steps, ([\d.]+) ns/particle-step", text)
     assert len(rows) == 2, text
     (n_paper, _, ns_paper), (n_plain, _, ns_plain) = rows
+    assert "case.xml dp 0.02 without inout" in text
     assert abs(int(n_plain) - int(n_paper)) < 0.1 * int(n_paper)     # as many particles
-    ratio = float(re.search(r"without: ([\d.]+)x", text).group(1))
+    ratio = float(re.search(r"without its zones: ([\d.]+)x", text).group(1))
     assert ratio == pytest.approx(float(ns_paper) / float(ns_plain), rel=0.01)
 
 
