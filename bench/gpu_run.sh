@@ -9,8 +9,9 @@
 #            (bench/dsph_perftest.py; DSPH_SIZES to choose); needs no Warp
 #   bench    sphsolver on the same XMLs (gencase) with the CPU-vs-CUDA check, per-phase and
 #            per-kernel times, memory per particle (bench/solver_bench.py)
-#   inout    the inlet/outlet's cost: the paper's case at 8 mm (inlet, outlet, rough bed)
-#            against the same case with its <inout> block switched off
+#   inout    the paper's case at 20 mm on the CPU and on the device, particle by particle
+#            (100 steps); the inlet/outlet's cost: the paper's case at 8 mm (inlet, outlet,
+#            rough bed) against the same case with its <inout> block switched off
 #   measure  measuretool: 11 x 201 points over 100 parts of 3 M particles
 #   mdbc     mDBC's extra pass against DBC on the 2-D still-water tank (bench/mdbc_bench.py)
 #   paper8   the paper's case (cases/sphere_rough_bed) at dp 8 mm for 5 s, then the tools
@@ -70,6 +71,8 @@ if [ "$DEVICE" = cuda ]; then
     BENCH_ARGS=(--sizes 1M,4M,13M --device cuda --steps 200 --warmup 20 --kernels
                 --kernel-steps 10 --check --check-reference "$PWD/.bench_cache/check_4K_100.npz")
     INOUT_DP=0.008; INOUT_ARGS=(--device cuda --steps 500 --warmup 50)
+    INOUT_CHECK=(--device cuda --check-dp 0.02 --check-steps 100
+                 --check-reference "$PWD/.bench_cache/check_paper_dp0.02_100.npz")
     MEASURE_ARGS=(--n-particles 3000000 --parts 100 --device cuda)
     MDBC_ARGS=(--dp 0.001 --warmup 20 --steps 500 --repeat 200 --device cuda)
     PAPER8_ARGS=(--dp 0.008 --tmax 5 --tout 0.05 --device cuda)
@@ -88,6 +91,8 @@ else
                 --check --check-size 1K --check-steps 2
                 --check-reference "$WORK/bench_cache/check_1K_2.npz")
     INOUT_DP=0.02; INOUT_ARGS=(--device cpu --steps 2 --warmup 1)
+    INOUT_CHECK=(--device cpu --check-dp 0.02 --check-steps 2
+                 --check-reference "$WORK/bench_cache/check_paper_dp0.02_2.npz")
     MEASURE_ARGS=(--n-particles 20000 --parts 2 --profiles 2 --points 11 --device cpu)
     MDBC_ARGS=(--dp 0.02 --warmup 2 --steps 3 --repeat 3 --device cpu)
     PAPER8_ARGS=(--dp 0.02 --tmax 0.01 --tout 0.005 --device cpu)
@@ -140,6 +145,9 @@ stage_bench() {
 stage_inout() {
     local dir="$RESULTS/inout" xml=cases/sphere_rough_bed/case.xml
     python_env && mkdir -p "$dir" &&
+    # the paper's case (inlet/outlet, shifting) on the CPU and on the device, particle by particle
+    "$PYTHON" bench/solver_bench.py --check --check-xml "$xml" "${INOUT_CHECK[@]}" --sizes "" |
+        tee "$dir/check.txt" &&
     "$PYTHON" bench/solver_bench.py --xml "$xml" --dp "$INOUT_DP" "${INOUT_ARGS[@]}" \
         --json > "$dir/paper_case.json" &&
     "$PYTHON" bench/solver_bench.py --xml "$xml" --dp "$INOUT_DP" --without-inout \

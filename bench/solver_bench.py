@@ -31,6 +31,8 @@ between the division phase and its kernels).
 the CPU and on CUDA (``--stable``, so the order inside a cell is the same); prints the largest
 differences of position (in dp), velocity (relative to max |v|), density (relative to rho0)
 and time; they must stay at float32 round-off (PASS below 1e-3 dp, 1e-3, 1e-5).
+``--check-xml CASE.xml --check-dp DP``: the same check on that case (e.g. the paper's, with
+inlet/outlet and shifting), over the particles present in both runs, the others counted.
 
 ``--ranks 1,2,4``: scaling of the MPI domain decomposition (solver/decomposition.py).  For
 each size and each rank count R the bench launches itself under ``mpiexec -n R`` (found
@@ -297,7 +299,7 @@ def run_small(case, device, steps):
     prm = resolved_parameters(case, {"TimeMax": 1e9, "TimeOut": 1e9})
     sim = Simulation(case, device, prm, stable=True)
     sim.initialise()
-    sim.run_steps(steps)
+    run_counted(sim, steps)
     ictl, tctl = sim.control()
     return sim.snapshot(), float(tctl[0]), int(ictl[2])
 
@@ -322,12 +324,13 @@ def cpu_reference(case, steps, path=None):
     return snap, t, done
 
 
-def device_check(n_target, steps, device, reference=None):
-    """Max differences CPU vs ``device`` after ``steps`` steps of a small dam break
-    (``reference``: the CPU result's .npz, see :func:`cpu_reference`)."""
+def device_check(case, steps, device, reference=None):
+    """Max differences CPU vs ``device`` after ``steps`` steps of ``case`` (a small dam break,
+    or a case XML: inlet/outlet zones create and remove particles, so the particles present
+    in both runs are compared and the others counted; ``reference``: the CPU result's .npz,
+    see :func:`cpu_reference`)."""
     import warp as wp
     dev = wp.get_device(device)
-    case = numpy_dambreak(n_target)
     if not dev.is_cuda:
         print("check: the device is the CPU, compared with itself (the check's code path only)",
               flush=True)
@@ -335,17 +338,23 @@ def device_check(n_target, steps, device, reference=None):
     a, ta, sa = cpu_reference(case, steps, reference)
     b, tb, sb = run_small(case, str(dev), steps)
     dp = float(case.constants["dp"])
+    n_cpu, n_dev = len(a["idp"]), len(b["idp"])
+    common, ia, ib = np.intersect1d(a["idp"], b["idp"], assume_unique=True, return_indices=True)
+    a = {k: np.asarray(a[k])[ia] for k in ("pos", "vel", "rho")}
+    b = {k: np.asarray(b[k])[ib] for k in ("pos", "vel", "rho")}
     vmax = max(float(np.abs(a["vel"]).max()), 1e-30)
-    res = {"particles": int(a["pos"].shape[0]), "steps": steps,
-           "same_ids": bool(a["idp"].shape == b["idp"].shape and np.all(a["idp"] == b["idp"])),
+    res = {"particles": int(common.size), "steps": steps,
+           "only_cpu": int(n_cpu - common.size), "only_dev": int(n_dev - common.size),
            "pos_dp": float(np.abs(a["pos"] - b["pos"]).max() / dp),
            "vel_rel": float(np.abs(a["vel"] - b["vel"]).max() / vmax),
            "rho_rel": float(np.abs(a["rho"].astype(np.float64) - b["rho"]).max() / 1000.0),
            "t_rel": abs(ta - tb) / max(abs(ta), 1e-30), "steps_cpu": sa, "steps_dev": sb}
+    res["same_ids"] = res["only_cpu"] == 0 and res["only_dev"] == 0
     ok = (res["same_ids"] and res["pos_dp"] < 1e-3 and res["vel_rel"] < 1e-3
           and res["rho_rel"] < 1e-5)
     res["pass"] = bool(ok)
-    print(f"check cpu vs {dev.name}: {res['particles']} particles, {steps} steps: max |dpos| "
+    print(f"check cpu vs {dev.name}: {res['particles']} particles in both (only on the CPU "
+          f"{res['only_cpu']}, only on the device {res['only_dev']}), {steps} steps: max |dpos| "
           f"{res['pos_dp']:.2e} dp, max |dv|/max|v| {res['vel_rel']:.2e}, max |drho|/rho0 "
           f"{res['rho_rel']:.2e}, |dt|/t {res['t_rel']:.2e}  {'PASS' if ok else 'FAIL'} "
           f"({time.perf_counter() - t0:.0f} s)", flush=True)
@@ -557,6 +566,8 @@ def main(argv=None):
                     help="CPU vs CUDA on a small case first (max differences)")
     ap.add_argument("--check-size", default="4K")
     ap.add_argument("--check-steps", type=int, default=100)
+    ap.add_argument("--check-xml", help="--check on this case XML (gencase) instead")
+    ap.add_argument("--check-dp", type=float, help="with --check-xml: the dp to build it at")
     ap.add_argument("--check-reference", default=None,
                     help="the check's CPU result (.npz): read when it fits, else written")
     ap.add_argument("--cellmodes", default="half",
@@ -578,8 +589,12 @@ def main(argv=None):
     quiet_warp()
     device = pick_device(args.device)
     if args.check:
-        check = device_check(parse_size(args.check_size), args.check_steps, device,
-                             args.check_reference)
+        if args.check_xml:
+            with tempfile.TemporaryDirectory() as work:
+                check_case = gencase_case(args.check_xml, work, args.check_dp)
+        else:
+            check_case = numpy_dambreak(parse_size(args.check_size))
+        check = device_check(check_case, args.check_steps, device, args.check_reference)
         if args.json:
             print(json.dumps({"check": check}))
     rows = bench_cases(args, device) if args.sizes else []     # --sizes '': the check only

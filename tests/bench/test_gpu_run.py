@@ -186,6 +186,8 @@ def test_inout_compares_the_paper_case_with_itself_without_zones(gpu_run):
     assert len(rows) == 2, text
     (n_paper, _, ns_paper), (n_plain, _, ns_plain) = rows
     assert "case.xml dp 0.02 without inout" in text
+    check = read_result(base, "inout/check.txt")
+    assert re.search(r"check cpu vs .*: \d+ particles in both .* PASS", check), check
     assert abs(int(n_plain) - int(n_paper)) < 0.1 * int(n_paper)     # as many particles
     ratio = float(re.search(r"without its zones: ([\d.]+)x", text).group(1))
     assert ratio == pytest.approx(float(ns_paper) / float(ns_plain), rel=0.01)
