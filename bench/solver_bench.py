@@ -304,21 +304,40 @@ def run_small(case, device, steps):
     return sim.snapshot(), float(tctl[0]), int(ictl[2])
 
 
+def code_fingerprint() -> str:
+    """sha1 of the solver's and gencase's sources and Warp's version: a CPU reference made
+    by other code is not used."""
+    import hashlib
+    import warp as wp
+    root = os.path.join(HERE, "..")
+    digest = hashlib.sha1(wp.config.version.encode())
+    for pkg in ("solver", "gencase"):
+        for folder, _, files in sorted(os.walk(os.path.join(root, pkg))):
+            for name in sorted(f for f in files if f.endswith(".py")):
+                with open(os.path.join(folder, name), "rb") as f:
+                    digest.update(name.encode() + f.read())
+    return digest.hexdigest()
+
+
 def cpu_reference(case, steps, path=None):
     """(snapshot, t, steps) of ``case`` after ``steps`` steps on the CPU; with ``path``: read
-    from that .npz when it holds the same particle count and steps, else computed and
-    written there (computed once on any x86-64 machine with the same Warp, it spares the
-    GPU machine the CPU run and the CPU kernels' compilation)."""
+    from that .npz when it holds the same particle count and steps and was made by the same
+    code (:func:`code_fingerprint`), else computed and written there (computed once on any
+    x86-64 machine with the same Warp, it spares the GPU machine the CPU run and the CPU
+    kernels' compilation)."""
     n = int(case.particles["pos"].shape[0])
+    code = code_fingerprint()
     if path and os.path.exists(path):
         ref = np.load(path)
-        if int(ref["particles"]) == n and int(ref["steps_asked"]) == steps:
+        if (int(ref["particles"]) == n and int(ref["steps_asked"]) == steps
+                and "code" in ref.files and str(ref["code"]) == code):
             snap = {k: ref[k] for k in ("idp", "pos", "vel", "rho")}
             return snap, float(ref["t"]), int(ref["steps"])
     snap, t, done = run_small(case, "cpu", steps)
     if path:
         os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
         np.savez_compressed(path + ".tmp.npz", particles=n, steps_asked=steps, t=t, steps=done,
+                            code=code,
                             **{k: snap[k] for k in ("idp", "pos", "vel", "rho")})
         os.replace(path + ".tmp.npz", path)
     return snap, t, done
