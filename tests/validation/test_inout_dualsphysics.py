@@ -54,10 +54,13 @@ Q_FROM = 0.3
 TOUT = 0.05
 
 
-def reference(name):
+def reference_full(name):
     with open(os.path.join(DATA, f"{name}_dsph54.csv")) as f:
-        rows = [{k: float(v) for k, v in row.items()} for row in csv.DictReader(f)]
-    return [r for r in rows if r["time"] <= TMAX + TOUT / 2]
+        return [{k: float(v) for k, v in row.items()} for row in csv.DictReader(f)]
+
+
+def reference(name):
+    return [r for r in reference_full(name) if r["time"] <= TMAX + TOUT / 2]
 
 
 def discharge(pos, vel, rho, fluid, mass):
@@ -66,7 +69,7 @@ def discharge(pos, vel, rho, fluid, mass):
             for s in STATIONS]
 
 
-def run_channel(name, out):
+def run_channel(name, out, tmax=TMAX):
     from gencase.cli import default_name, generate
     from sphsolver.run import run_case
     xml = os.path.join(DATA, f"{name}_Def.xml")
@@ -74,7 +77,7 @@ def run_channel(name, out):
     with open(xml, "rb") as f:
         data = case.case_data(default_name(xml), os.path.abspath(xml),
                               hashlib.sha256(f.read()).hexdigest())
-    code, _ = run_case(str(out), data, "cpu", {}, quiet=True, tmax=TMAX, tout=TOUT)
+    code, _ = run_case(str(out), data, "cpu", {}, quiet=True, tmax=tmax, tout=TOUT)
     assert code == 0
     rows = []
     for path in list_parts(str(out)):
@@ -118,3 +121,51 @@ def test_outlet_zsurf_every_part(channel):
     name, ref, got = channel
     for r, g in zip(ref[1:], got[1:]):
         assert g["zsurf_outlet"] == pytest.approx(r["zsurf_outlet"], rel=0.01), (name, r["part"])
+
+
+def test_variable_inlet_velocity_file_and_zsurf_times():
+    """``vardata``: ``base`` with the inlet's velocity from a file (``<velocityfile>``,
+    time;v: 0.5 -> 0.8 m/s over 0.3 s, held, down to 0.6 m/s at 1 s) and a variable zsurf
+    (``<zsurftimes>``: 0.2 -> 0.23 m over 0.4 s, particles above it removed; advanced
+    refilling, as DualSPHysics refuses simple-zsurf refilling with a variable zsurf) over the
+    full 1 s: the inlet buffer's velocity at every part equals DualSPHysics's (the file's
+    value at the part's time, in both codes) to 1e-6 m/s, the density of its lowest row
+    (hydrostatic below the zsurf of the time) DualSPHysics's to 0.005 kg/m^3, and the particles in the domain, created and
+    removed within 1 % (the particles created: DualSPHysics's at every part to 0.65 s and at
+1 s, elsewhere at most one inlet column of 10 apart).  (The discharge
+    in the 4 dp slabs is not compared here: the bore the ramp sends down the channel passes
+    the stations, and the slab sums differ part by part by up to 8 % as it passes.)"""
+    import tempfile
+    ref_rows = reference_full("vardata")
+    with open(os.path.join(DATA, "vardata_inlet_dsph54.csv")) as f:
+        inlet = [{k: float(v) for k, v in r.items()}
+                 for r in csv.DictReader(line for line in f if not line.startswith("#"))]
+    table = np.loadtxt(os.path.join(DATA, "inlet_velocity.csv"), delimiter=";", skiprows=1)
+    file_u = lambda t: float(np.interp(t, table[:, 0], table[:, 1]))
+    out = tempfile.mkdtemp()
+    got = run_channel("vardata", out, tmax=1.0)
+    assert len(got) == len(ref_rows) == len(inlet) == 21
+    for k, path in enumerate(list_parts(out)):
+        a, at = read_part(path)
+        sel = (a["type"] >= 3) & (a["pos"][:, 0] < 0)
+        r, g = ref_rows[k], got[k]
+        assert g["time"] == pytest.approx(r["time"], abs=2e-3)
+        if k >= 1:
+            # both codes impose the file's value at the part's own time
+            assert inlet[k]["u_mean"] == pytest.approx(file_u(inlet[k]["time"]), abs=1e-6)
+            assert sel.sum() >= 30
+            # the hydrostatic density below the zsurf of the part's time (1.57 kg/m^3 more
+            # at the bottom when it has risen by 0.03 m)
+            z = a["pos"][sel, 2]
+            bottom = np.abs(z - inlet[k]["z_bottom"]) < 1e-6
+            assert bottom.any()
+            np.testing.assert_allclose(a["rho"][sel][bottom], inlet[k]["rho_bottom"], rtol=0,
+                                       atol=5e-3)
+            np.testing.assert_allclose(a["vel"][sel, 0], file_u(float(at["time"])), rtol=0,
+                                       atol=1e-6)
+        assert abs(g["np"] - r["np"]) <= 0.01 * r["np"], (k, g["np"], r["np"])
+        # the inlet creates a column of 10 particles at a time: at most one column apart
+        assert abs(g["created"] - r["created"]) <= 10, (k, g["created"], r["created"])
+        assert abs(g["removed"] - r["removed"]) <= 0.02 * ref_rows[-1]["removed"], k
+    assert [g["created"] for g in got[:14]] == [r["created"] for r in ref_rows[:14]]
+    assert got[-1]["created"] == ref_rows[-1]["created"] == 360
