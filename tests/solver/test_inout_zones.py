@@ -189,6 +189,10 @@ def test_custom_direction_and_plane_check():
     (zone_xml(PARTICLES_LEFT, extra="<userefilling value='true'/>"), "v4 option", 2),
     (zone_xml(PARTICLES_LEFT, extra="<imposerhopp mode='0'/>"), "did you mean", 2),
     (zone_xml(PARTICLES_LEFT, zone="zone3d"), "<zone3d> in a 2-D case", 2),
+    # DualSPHysics: "RefillingMode==SimpleZsurf is invalid with ZSurface==Variable"
+    (zone_xml(PARTICLES_LEFT, extra="<imposezsurf mode='1'><zsurftimes>"
+              "<timevalue time='0' zsurf='0.2'/><timevalue time='1' zsurf='0.25'/>"
+              "</zsurftimes></imposezsurf>"), "is invalid with a variable zsurf", 1),
     (zone_xml("<line><point x='-0.45' z='0.1'/><point2 x='-0.45' z='0.2'/>"
               "<direction x='1' z='0'/></line>"), "outside the domain", 2),
 ])
