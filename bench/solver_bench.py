@@ -13,12 +13,14 @@ mempool).  Nothing is asserted.
     python bench/solver_bench.py --numpy --sizes 1M,4M,13M --kernels --check   # the GPU run
 
 ``--xml CASE.xml --dp DP``: that case (built by gencase at that dp) instead of the perftest's;
-``--coefh C``: the numpy dam break with h = C sqrt(3) dp (default 2/sqrt(3): h = 2 dp).  The
-inlet/outlet cost is measured so: the paper's case at 8 mm against a dam break of as many
-particles and the same h/dp (``bench/gpu_run.sh inout``):
+``--without-inout``: with its ``<inout>`` block switched off (the zones' particles stay
+fluid); ``--coefh C``: the numpy dam break with h = C sqrt(3) dp (default 2/sqrt(3): h = 2
+dp).  The inlet/outlet cost is measured so: the paper's case at 8 mm against the same case
+without its zones (the same particles, h/dp, shifting, viscosity and DDT:
+``bench/gpu_run.sh inout``):
 
     python bench/solver_bench.py --xml cases/sphere_rough_bed/case.xml --dp 0.008 --steps 200
-    python bench/solver_bench.py --numpy --total --sizes 181K --coefh 1.6 --steps 200
+    python bench/solver_bench.py --xml cases/sphere_rough_bed/case.xml --dp 0.008 --steps 200 --without-inout
 
 ``--kernels``: after the timed (graph) steps, ``--kernel-steps`` more steps without the graph,
 timed per phase (host synchronisation around each: interaction, division (keys, radix sort,
@@ -29,6 +31,8 @@ between the division phase and its kernels).
 the CPU and on CUDA (``--stable``, so the order inside a cell is the same); prints the largest
 differences of position (in dp), velocity (relative to max |v|), density (relative to rho0)
 and time; they must stay at float32 round-off (PASS below 1e-3 dp, 1e-3, 1e-5).
+``--check-xml CASE.xml --check-dp DP``: the same check on that case (e.g. the paper's, with
+inlet/outlet and shifting), over the particles present in both runs, the others counted.
 
 ``--ranks 1,2,4``: scaling of the MPI domain decomposition (solver/decomposition.py).  For
 each size and each rank count R the bench launches itself under ``mpiexec -n R`` (found
@@ -295,37 +299,57 @@ def run_small(case, device, steps):
     prm = resolved_parameters(case, {"TimeMax": 1e9, "TimeOut": 1e9})
     sim = Simulation(case, device, prm, stable=True)
     sim.initialise()
-    sim.run_steps(steps)
+    run_counted(sim, steps)
     ictl, tctl = sim.control()
     return sim.snapshot(), float(tctl[0]), int(ictl[2])
 
 
+def code_fingerprint() -> str:
+    """sha1 of the solver's and gencase's sources and Warp's version: a CPU reference made
+    by other code is not used."""
+    import hashlib
+    import warp as wp
+    root = os.path.join(HERE, "..")
+    digest = hashlib.sha1(wp.config.version.encode())
+    for pkg in ("solver", "gencase"):
+        for folder, _, files in sorted(os.walk(os.path.join(root, pkg))):
+            for name in sorted(f for f in files if f.endswith(".py")):
+                with open(os.path.join(folder, name), "rb") as f:
+                    digest.update(name.encode() + f.read())
+    return digest.hexdigest()
+
+
 def cpu_reference(case, steps, path=None):
     """(snapshot, t, steps) of ``case`` after ``steps`` steps on the CPU; with ``path``: read
-    from that .npz when it holds the same particle count and steps, else computed and
-    written there (computed once on any x86-64 machine with the same Warp, it spares the
-    GPU machine the CPU run and the CPU kernels' compilation)."""
+    from that .npz when it holds the same particle count and steps and was made by the same
+    code (:func:`code_fingerprint`), else computed and written there (computed once on any
+    x86-64 machine with the same Warp, it spares the GPU machine the CPU run and the CPU
+    kernels' compilation)."""
     n = int(case.particles["pos"].shape[0])
+    code = code_fingerprint()
     if path and os.path.exists(path):
         ref = np.load(path)
-        if int(ref["particles"]) == n and int(ref["steps_asked"]) == steps:
+        if (int(ref["particles"]) == n and int(ref["steps_asked"]) == steps
+                and "code" in ref.files and str(ref["code"]) == code):
             snap = {k: ref[k] for k in ("idp", "pos", "vel", "rho")}
             return snap, float(ref["t"]), int(ref["steps"])
     snap, t, done = run_small(case, "cpu", steps)
     if path:
         os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
         np.savez_compressed(path + ".tmp.npz", particles=n, steps_asked=steps, t=t, steps=done,
+                            code=code,
                             **{k: snap[k] for k in ("idp", "pos", "vel", "rho")})
         os.replace(path + ".tmp.npz", path)
     return snap, t, done
 
 
-def device_check(n_target, steps, device, reference=None):
-    """Max differences CPU vs ``device`` after ``steps`` steps of a small dam break
-    (``reference``: the CPU result's .npz, see :func:`cpu_reference`)."""
+def device_check(case, steps, device, reference=None):
+    """Max differences CPU vs ``device`` after ``steps`` steps of ``case`` (a small dam break,
+    or a case XML: inlet/outlet zones create and remove particles, so the particles present
+    in both runs are compared and the others counted; ``reference``: the CPU result's .npz,
+    see :func:`cpu_reference`)."""
     import warp as wp
     dev = wp.get_device(device)
-    case = numpy_dambreak(n_target)
     if not dev.is_cuda:
         print("check: the device is the CPU, compared with itself (the check's code path only)",
               flush=True)
@@ -333,17 +357,23 @@ def device_check(n_target, steps, device, reference=None):
     a, ta, sa = cpu_reference(case, steps, reference)
     b, tb, sb = run_small(case, str(dev), steps)
     dp = float(case.constants["dp"])
+    n_cpu, n_dev = len(a["idp"]), len(b["idp"])
+    common, ia, ib = np.intersect1d(a["idp"], b["idp"], assume_unique=True, return_indices=True)
+    a = {k: np.asarray(a[k])[ia] for k in ("pos", "vel", "rho")}
+    b = {k: np.asarray(b[k])[ib] for k in ("pos", "vel", "rho")}
     vmax = max(float(np.abs(a["vel"]).max()), 1e-30)
-    res = {"particles": int(a["pos"].shape[0]), "steps": steps,
-           "same_ids": bool(a["idp"].shape == b["idp"].shape and np.all(a["idp"] == b["idp"])),
+    res = {"particles": int(common.size), "steps": steps,
+           "only_cpu": int(n_cpu - common.size), "only_dev": int(n_dev - common.size),
            "pos_dp": float(np.abs(a["pos"] - b["pos"]).max() / dp),
            "vel_rel": float(np.abs(a["vel"] - b["vel"]).max() / vmax),
            "rho_rel": float(np.abs(a["rho"].astype(np.float64) - b["rho"]).max() / 1000.0),
            "t_rel": abs(ta - tb) / max(abs(ta), 1e-30), "steps_cpu": sa, "steps_dev": sb}
+    res["same_ids"] = res["only_cpu"] == 0 and res["only_dev"] == 0
     ok = (res["same_ids"] and res["pos_dp"] < 1e-3 and res["vel_rel"] < 1e-3
           and res["rho_rel"] < 1e-5)
     res["pass"] = bool(ok)
-    print(f"check cpu vs {dev.name}: {res['particles']} particles, {steps} steps: max |dpos| "
+    print(f"check cpu vs {dev.name}: {res['particles']} particles in both (only on the CPU "
+          f"{res['only_cpu']}, only on the device {res['only_dev']}), {steps} steps: max |dpos| "
           f"{res['pos_dp']:.2e} dp, max |dv|/max|v| {res['vel_rel']:.2e}, max |drho|/rho0 "
           f"{res['rho_rel']:.2e}, |dt|/t {res['t_rel']:.2e}  {'PASS' if ok else 'FAIL'} "
           f"({time.perf_counter() - t0:.0f} s)", flush=True)
@@ -501,7 +531,12 @@ def build_case(args, size, work):
     if xml:
         try:
             case = gencase_case(xml, work, args.dp)
-            return case, os.path.basename(xml) + (f" dp {args.dp:g}" if args.dp else "")
+            name = os.path.basename(xml) + (f" dp {args.dp:g}" if args.dp else "")
+            if args.without_inout and case.blocks and "inout" in case.blocks:
+                inout = case.blocks["inout"]
+                inout.attrib = dict(inout.attrib, active="false")
+                name += " without inout"
+            return case, name
         except Exception as exc:   # gencase missing or failing: fall back
             if args.xml:
                 raise
@@ -539,6 +574,8 @@ def main(argv=None):
                     help="--numpy sizes count walls and fluid (default: the fluid)")
     ap.add_argument("--xml", help="time this case XML (gencase) instead of the perftest's")
     ap.add_argument("--dp", type=float, help="with --xml: the dp to build it at")
+    ap.add_argument("--without-inout", action="store_true",
+                    help="with --xml: the case's <inout> block switched off")
     ap.add_argument("--stable", action="store_true", help="64-bit (cell, idp) sort keys")
     ap.add_argument("--json", action="store_true")
     ap.add_argument("--kernels", action="store_true",
@@ -548,6 +585,8 @@ def main(argv=None):
                     help="CPU vs CUDA on a small case first (max differences)")
     ap.add_argument("--check-size", default="4K")
     ap.add_argument("--check-steps", type=int, default=100)
+    ap.add_argument("--check-xml", help="--check on this case XML (gencase) instead")
+    ap.add_argument("--check-dp", type=float, help="with --check-xml: the dp to build it at")
     ap.add_argument("--check-reference", default=None,
                     help="the check's CPU result (.npz): read when it fits, else written")
     ap.add_argument("--cellmodes", default="half",
@@ -569,8 +608,12 @@ def main(argv=None):
     quiet_warp()
     device = pick_device(args.device)
     if args.check:
-        check = device_check(parse_size(args.check_size), args.check_steps, device,
-                             args.check_reference)
+        if args.check_xml:
+            with tempfile.TemporaryDirectory() as work:
+                check_case = gencase_case(args.check_xml, work, args.check_dp)
+        else:
+            check_case = numpy_dambreak(parse_size(args.check_size))
+        check = device_check(check_case, args.check_steps, device, args.check_reference)
         if args.json:
             print(json.dumps({"check": check}))
     rows = bench_cases(args, device) if args.sizes else []     # --sizes '': the check only
