@@ -30,7 +30,9 @@ position with the float32 level (``JSphInOut::ComputeStepCpu``, ``ComputeStepFil
 once a zone is non-uniform it flags every particle and refilling point of every zone
 against its level apart (``ComputeZsurfokPartCpu``, ``ComputeZsurfokPtosCpu``), taken here
 in float64, the test that gives DualSPHysics's particle counts on the rough-bed case
-(tests/validation/test_rough_bed_dualsphysics.py).
+exactly (tests/validation/test_rough_bed_dualsphysics.py: its outlet's top row of points at
+0.22 m stays above the columns' level float32(0.22) = 0.2199999988 m; a float32 test
+refills it).
 
 A non-uniform zone starts with no buffer particle: v5.4 counts the initial points below
 zsurf only for a uniform zsurf (``ComputeActivePoints``), so its buffer is filled by

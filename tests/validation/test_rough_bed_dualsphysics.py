@@ -7,7 +7,7 @@ and its outlet (extrapolated velocity, hydrostatic density, zsurf calculated fro
 14 gauges across the outlet, advanced refilling; the outlet starts empty and fills by
 refilling, as in DualSPHysics).  sphsolver runs it for 0.05 s (56 steps, parts every
 0.01 s) and every part is compared with DualSPHysics's run of the same length: the
-particles in the domain and those created by the zones (within 1 %), the discharge through
+particles in the domain and those created by the zones (equal), the discharge through
 the inlet and outlet boxes of ``flow_boxes.xml`` (within 2 %), the water level 2h in front
 of both zones (same rule for both codes, within 1 %) and the outlet's calculated zsurf
 (each of its 14 columns within 1 %).  The measures are defined here once and made the
@@ -123,6 +123,10 @@ def test_particle_counts_every_part(runs):
         assert abs(g["np"] - r["np"]) <= 0.01 * r["np"], (r["part"], g["np"], r["np"])
         assert abs(g["created"] - r["created"]) <= 0.01 * ref[-1]["created"], (
             r["part"], g["created"], r["created"])
+    # the same counts exactly: the outlet's top row of refilling points (z = 0.22 m) stays
+    # above its columns' level float32(0.22) = 0.2199999988 m, the float64 height against
+    # the float32 level (inout_zsurf_line.below_zsurf; a float32 test refills that row)
+    assert [(g["np"], g["created"]) for g in got] == [(r["np"], r["created"]) for r in ref]
 
 
 def test_discharge_in_the_boxes(runs):
