@@ -120,10 +120,7 @@ def test_particle_counts_every_part(runs):
     assert len(got) == round(TMAX / TOUT) + 1
     for r, g in zip(ref, got):
         assert g["time"] == pytest.approx(r["time"], abs=2e-3)
-        assert abs(g["np"] - r["np"]) <= 0.01 * r["np"], (r["part"], g["np"], r["np"])
-        assert abs(g["created"] - r["created"]) <= 0.01 * ref[-1]["created"], (
-            r["part"], g["created"], r["created"])
-    # the same counts exactly: the outlet's top row of refilling points (z = 0.22 m) stays
+    # the same counts: the outlet's top row of refilling points (z = 0.22 m) stays
     # above its columns' level float32(0.22) = 0.2199999988 m, the float64 height against
     # the float32 level (inout_zsurf_line.below_zsurf; a float32 test refills that row)
     assert [(g["np"], g["created"]) for g in got] == [(r["np"], r["created"]) for r in ref]
