@@ -71,17 +71,23 @@ def test_buffer_velocity_equals_dualsphysics(name, varying, across):
 
 
 @pytest.mark.validation
-@pytest.mark.parametrize("name, tmax, per_part", [("CaseJet3dMeshVel1", 0.3, 854),
-                                                  ("CaseJet3dMeshZsurf", 0.1, 2562)])
-def test_created_particles_per_part_equal_dualsphysics(tmp_path, name, tmax, per_part):
+@pytest.mark.parametrize("folder, name, tmax, per_part", [
+    (BASIC, "CaseJet3dMeshVel1", 0.3, 854), (REF, "CaseJet3dMeshVel1Zsurf035", 0.2, 976),
+    (BASIC, "CaseJet3dMeshZsurf", 0.1, 2562)])
+def test_created_particles_per_part_equal_dualsphysics(tmp_path, folder, name, tmax, per_part):
     """The same steps, part times, particles and inlet particles created per part as
     DualSPHysics 5.4.355: CaseJet3dMeshVel1 over 0.3 s (advanced refilling below the
     fixed zsurf 0.3 m; 854 = 2 layers of the 7 x 61 points: the row at z = 0.3 m refills,
-    its float32 height equal to the float32 zsurf) and CaseJet3dMeshZsurf over 0.1 s (the
-    zsurf from mesh data in 61 columns, 0.3 m in each up to 0.5 s; 2562 = 6 layers of the
-    427 points: the row at z = 0.3 m is below its column's float32 level)."""
+    its float32 height equal to the float32 zsurf); the same with a zsurf of 0.35 m over
+    0.2 s (976 = 2 layers of 8 rows: the row at z = 0.35 m, 6e-9 m above float32(0.35) in
+    float64, refills as its float32 height equals that level); CaseJet3dMeshZsurf over
+    0.1 s (the zsurf from mesh data in 61 columns, 0.3 m in each up to 0.5 s; 2562 = 6
+    layers of the 427 points: the row at z = 0.3 m is below its column's float32 level).
+    The first two pin the uniform zone's test to float32 against float32: the float64
+    height against the float64 zsurf misses the row at 0.30000000000000004 m, against the
+    float32 zsurf the row at 0.35 m."""
     from sphsolver.run import run_case
-    data, _io = _inout(BASIC / f"{name}_Def.xml")
+    data, _io = _inout(folder / f"{name}_Def.xml")
     ref = np.loadtxt(REF / f"{name}_counts.csv", delimiter=";", skiprows=1)
     code, _ = run_case(str(tmp_path), data, "cpu", {}, quiet=True, tmax=tmax, tout=0.1)
     assert code == 0
