@@ -220,10 +220,11 @@ class ZsurfGauges:
 
     def levels_at(self, zone: int, pos, columns: np.ndarray, uniform: float) -> np.ndarray:
         """Host zsurf [m] at positions ``pos`` of ``zone``: its column levels (from
-        ``columns`` as :meth:`pull_columns` gives them) or ``uniform``."""
+        ``columns`` as :meth:`pull_columns` gives them) or ``uniform``, rounded to float32
+        (:func:`.inout_zsurf_line.column_level`)."""
         n = int(self.col_count[zone])
         if n == 0:
-            return np.full(np.asarray(pos).shape[0], float(uniform))
+            return np.full(np.asarray(pos).shape[0], float(np.float32(uniform)))
         f = int(self.col_first[zone])
         return column_levels_np(columns[f:f + n], self.col_origin[zone], self.col_axis[zone],
                                 pos)

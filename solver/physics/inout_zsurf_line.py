@@ -23,7 +23,7 @@ per zone.
 A position z is at or below the zsurf level L of its zone (:func:`below_zsurf`) when
 
     float32(z) <= float32(L)     when no zone of the case has columns,
-    z <= float64(float32(L_c))   [column c] or z <= L [uniform zone] otherwise,
+    z <= float64(float32(L))     otherwise (L: the level of z's column, or the zone's),
 
 as DualSPHysics v5.4 tests its zones: with uniform levels only it compares the float32
 position with the float32 level (``JSphInOut::ComputeStepCpu``, ``ComputeStepFillingCpu``);
@@ -96,7 +96,7 @@ def column_level(cols: ZsurfColumns, z: int, p: wp.vec3d, uniform: wp.float64) -
     has no columns; the level rounded to float32 as DualSPHysics stores it."""
     n = cols.count[z]
     if n == 0:
-        return uniform
+        return wp.float64(wp.float32(uniform))
     s = wp.float32(wp.dot(p - cols.origin[z], cols.axis[z]))
     c = int(0)
     if s > wp.float32(0.0):

@@ -90,8 +90,8 @@ def _below_device(g, zone, pos, uniform):
 def test_height_below_zsurf_in_float32_without_nonuniform_zones():
     """CaseJet3dMeshVel1 (one zone, fixed zsurf 0.3 m): heights within float32 rounding of
     0.3 are below it (as DualSPHysics's float(z) <= Zsurf); the rough bed (an outlet with
-    14 columns): the height in float64 against the float32 column level, and the inlet's
-    uniform level in float64 too."""
+    14 columns): the height in float64 against the float32 level, of a column or of the
+    uniform inlet (0.35 m is above float32(0.35) = 0.34999999 m)."""
     _, io = rough_bed_inout(VEL1)
     g = io.gauges
     assert g.single
@@ -110,6 +110,10 @@ def test_height_below_zsurf_in_float32_without_nonuniform_zones():
     pos[:, 0], pos[:, 1] = 1.2, 0.15
     np.testing.assert_array_equal(g.below_at(1, pos, levels, 0.3), want64)
     np.testing.assert_array_equal(_below_device(g, 1, pos, 0.3), want64)
-    uniform = np.array([True, False, False, False, True])    # the inlet: z <= 0.3 in float64
-    np.testing.assert_array_equal(g.below_at(0, pos, levels, 0.3), uniform)
-    np.testing.assert_array_equal(_below_device(g, 0, pos, 0.3), uniform)
+    # the inlet, uniform: the same test against its float32 level
+    np.testing.assert_array_equal(g.below_at(0, pos, levels, 0.3), want64)
+    np.testing.assert_array_equal(_below_device(g, 0, pos, 0.3), want64)
+    np.testing.assert_array_equal(g.below_at(0, pos, levels, 0.35), [True] * 5)
+    pos[:, 2] = 0.35
+    np.testing.assert_array_equal(g.below_at(0, pos[:1], levels, 0.35), [False])
+    np.testing.assert_array_equal(_below_device(g, 0, pos[:1], 0.35), [False])
