@@ -11,6 +11,7 @@ import numpy as np
 
 from sphsolver.io import TYPE_FLUID, MkBlock
 
+from .free_order import free_order
 from .grid import FREE_COVERED
 
 
@@ -178,10 +179,7 @@ class ParticleGathering:
 
     def _place_free_code(self, g, fp, tp, start, acc):
         """Particles drawn off the lattice, from `start` on, in GenCase's order."""
-        # GenCase orders particles drawn off the lattice by position, x-major
-        # (45_freedrawmode: exact for the cylinder, 80 % of the sphere's idp)
-        r = np.floor((fp - g.origin) / (0.01 * g.dp) + 1e-6).astype(np.int64)
-        fp = fp[np.lexsort((r[:, 2], r[:, 1], r[:, 0]))]
+        fp = fp[free_order(fp)]
         self.pos[start:start + len(fp)] = fp
         acc.lim_lo = np.minimum(acc.lim_lo, fp.min(0))
         acc.lim_hi = np.maximum(acc.lim_hi, fp.max(0))

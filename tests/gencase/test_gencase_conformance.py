@@ -17,9 +17,9 @@ PROBES = sorted(d for d in os.listdir(CONFORMANCE)
 KNOWN_DIFFERENT = {"85_cylinder_oblique", "87_filestl_autofill_rotated"}
 
 
-# probes whose particles match but whose idp order differs in places (GenCase's order of
-# particles drawn off the lattice is not reproduced exactly)
-IDP_DIFFERENT = {"45_freedrawmode", "67_freedraw_over_fluid", "79_extrude_freedraw_2d"}
+# probes whose particles match but whose idp order differs in places: in a 2-D case GenCase
+# orders some free particles of an x slice ahead of their z order (gencase.free_order)
+IDP_DIFFERENT = {"79_extrude_freedraw_2d"}
 
 
 def test_all_probes_present():
