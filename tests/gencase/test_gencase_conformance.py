@@ -23,7 +23,7 @@ IDP_DIFFERENT = {"79_extrude_freedraw_2d"}
 
 
 def test_all_probes_present():
-    assert len(PROBES) == 74
+    assert len(PROBES) == 76
 
 
 PARAMS = [pytest.param(p, marks=pytest.mark.xfail(

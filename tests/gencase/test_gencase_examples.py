@@ -46,7 +46,8 @@ def test_example(path, tmp_path, capsys):
 # dp; see tests/data/gencase_examples/SOURCE.md.  GenCase v5.0 stops on the other three
 # (ReverseFlow and Waves2D: the v5.4 <densitydepth>; CurrentHull: Hull.vtk is missing).
 # FlowFrCylinder_Re200 draws its cylinder in free draw mode (rings from +z, the fluid node at
-# its centre kept): its particles are GenCase's, their idp order is not.
+# its centre kept): its particles are GenCase's; their idp order is too but for 21 of the
+# cylinder's 1298 particles (2-D, conformance README note 29).
 IDENTICAL = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data",
                          "gencase_examples")
 IDENTICAL_CASES = sorted(d for d in os.listdir(IDENTICAL)
