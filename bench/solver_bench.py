@@ -13,12 +13,14 @@ mempool).  Nothing is asserted.
     python bench/solver_bench.py --numpy --sizes 1M,4M,13M --kernels --check   # the GPU run
 
 ``--xml CASE.xml --dp DP``: that case (built by gencase at that dp) instead of the perftest's;
-``--coefh C``: the numpy dam break with h = C sqrt(3) dp (default 2/sqrt(3): h = 2 dp).  The
-inlet/outlet cost is measured so: the paper's case at 8 mm against a dam break of as many
-particles and the same h/dp (``bench/gpu_run.sh inout``):
+``--without-inout``: with its ``<inout>`` block switched off (the zones' particles stay
+fluid); ``--coefh C``: the numpy dam break with h = C sqrt(3) dp (default 2/sqrt(3): h = 2
+dp).  The inlet/outlet cost is measured so: the paper's case at 8 mm against the same case
+without its zones (the same particles, h/dp, shifting, viscosity and DDT:
+``bench/gpu_run.sh inout``):
 
     python bench/solver_bench.py --xml cases/sphere_rough_bed/case.xml --dp 0.008 --steps 200
-    python bench/solver_bench.py --numpy --total --sizes 181K --coefh 1.6 --steps 200
+    python bench/solver_bench.py --xml cases/sphere_rough_bed/case.xml --dp 0.008 --steps 200 --without-inout
 
 ``--kernels``: after the timed (graph) steps, ``--kernel-steps`` more steps without the graph,
 timed per phase (host synchronisation around each: interaction, division (keys, radix sort,
@@ -300,8 +302,29 @@ def run_small(case, device, steps):
     return sim.snapshot(), float(tctl[0]), int(ictl[2])
 
 
-def device_check(n_target, steps, device):
-    """Max differences CPU vs ``device`` after ``steps`` steps of a small dam break."""
+def cpu_reference(case, steps, path=None):
+    """(snapshot, t, steps) of ``case`` after ``steps`` steps on the CPU; with ``path``: read
+    from that .npz when it holds the same particle count and steps, else computed and
+    written there (computed once on any x86-64 machine with the same Warp, it spares the
+    GPU machine the CPU run and the CPU kernels' compilation)."""
+    n = int(case.particles["pos"].shape[0])
+    if path and os.path.exists(path):
+        ref = np.load(path)
+        if int(ref["particles"]) == n and int(ref["steps_asked"]) == steps:
+            snap = {k: ref[k] for k in ("idp", "pos", "vel", "rho")}
+            return snap, float(ref["t"]), int(ref["steps"])
+    snap, t, done = run_small(case, "cpu", steps)
+    if path:
+        os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
+        np.savez_compressed(path + ".tmp.npz", particles=n, steps_asked=steps, t=t, steps=done,
+                            **{k: snap[k] for k in ("idp", "pos", "vel", "rho")})
+        os.replace(path + ".tmp.npz", path)
+    return snap, t, done
+
+
+def device_check(n_target, steps, device, reference=None):
+    """Max differences CPU vs ``device`` after ``steps`` steps of a small dam break
+    (``reference``: the CPU result's .npz, see :func:`cpu_reference`)."""
     import warp as wp
     dev = wp.get_device(device)
     case = numpy_dambreak(n_target)
@@ -309,7 +332,7 @@ def device_check(n_target, steps, device):
         print("check: the device is the CPU, compared with itself (the check's code path only)",
               flush=True)
     t0 = time.perf_counter()
-    a, ta, sa = run_small(case, "cpu", steps)
+    a, ta, sa = cpu_reference(case, steps, reference)
     b, tb, sb = run_small(case, str(dev), steps)
     dp = float(case.constants["dp"])
     vmax = max(float(np.abs(a["vel"]).max()), 1e-30)
@@ -480,7 +503,12 @@ def build_case(args, size, work):
     if xml:
         try:
             case = gencase_case(xml, work, args.dp)
-            return case, os.path.basename(xml) + (f" dp {args.dp:g}" if args.dp else "")
+            name = os.path.basename(xml) + (f" dp {args.dp:g}" if args.dp else "")
+            if args.without_inout and case.blocks and "inout" in case.blocks:
+                inout = case.blocks["inout"]
+                inout.attrib = dict(inout.attrib, active="false")
+                name += " without inout"
+            return case, name
         except Exception as exc:   # gencase missing or failing: fall back
             if args.xml:
                 raise
@@ -518,6 +546,8 @@ def main(argv=None):
                     help="--numpy sizes count walls and fluid (default: the fluid)")
     ap.add_argument("--xml", help="time this case XML (gencase) instead of the perftest's")
     ap.add_argument("--dp", type=float, help="with --xml: the dp to build it at")
+    ap.add_argument("--without-inout", action="store_true",
+                    help="with --xml: the case's <inout> block switched off")
     ap.add_argument("--stable", action="store_true", help="64-bit (cell, idp) sort keys")
     ap.add_argument("--json", action="store_true")
     ap.add_argument("--kernels", action="store_true",
@@ -527,6 +557,8 @@ def main(argv=None):
                     help="CPU vs CUDA on a small case first (max differences)")
     ap.add_argument("--check-size", default="4K")
     ap.add_argument("--check-steps", type=int, default=100)
+    ap.add_argument("--check-reference", default=None,
+                    help="the check's CPU result (.npz): read when it fits, else written")
     ap.add_argument("--cellmodes", default="half",
                     help="comma list of neighbour cell modes to time: half (side h, +-2 "
                          "cells; default) and/or full (side 2h, +-1)")
@@ -546,10 +578,11 @@ def main(argv=None):
     quiet_warp()
     device = pick_device(args.device)
     if args.check:
-        check = device_check(parse_size(args.check_size), args.check_steps, device)
+        check = device_check(parse_size(args.check_size), args.check_steps, device,
+                             args.check_reference)
         if args.json:
             print(json.dumps({"check": check}))
-    rows = bench_cases(args, device)
+    rows = bench_cases(args, device) if args.sizes else []     # --sizes '': the check only
     if not args.json and rows:
         print()
         print("| case | particles | cells | ns/particle-step | steps/s | B/particle (arrays) | "
