@@ -256,16 +256,23 @@ def _free_sphere(self, c, r):
         add_free_covering(self, np.vstack(pts))
 
 
-def _free_circles_2d(self, centre, r, nr):
+def _free_circles_2d(self, centre, r, nr, axis_y=1.0):
     """Free draw mode in a 2-D case: the rings of radius r*i/nr (i = 1..nr) about ``centre``
     in the x-z plane of the domain (a sphere, or a cylinder across that plane), each from
-    the point straight above the centre (mdbc__05_FlowCylinder: a ring of n points has
-    one at +z, so its first point is (n mod 4)/4 of a step past +x)."""
+    the point straight above the centre, or below it for a cylinder drawn towards -y
+    (``axis_y`` < 0), and on round towards -x (mdbc__05_FlowCylinder: a ring of n points
+    has one at +z, so its first point is (n mod 4)/4 of a step past +x; the order of the
+    points decides GenCase's idp order in 2-D, gencase.free_order)."""
     dp = self.canvas.dp
     c2 = centre.copy()
     c2[1] = self.canvas.pmin[1]
-    fr = (np.array([0, 0, 1.0]), np.array([1.0, 0, 0]), np.array([0, 1.0, 0]))
-    pts = [_ring(r * i / nr / dp, 0.0, c2 / dp, fr) * dp for i in range(1, nr + 1)]
+    fr = (np.array([0, 0, 1.0 if axis_y > 0 else -1.0]), np.array([1.0, 0, 0]),
+          np.array([0, 1.0, 0]))
+    pts = []
+    for i in range(1, nr + 1):
+        ring = _ring(r * i / nr / dp, 0.0, c2 / dp, fr) * dp
+        # GenCase goes round from the first point towards -x
+        pts.append(np.concatenate([ring[:1], ring[:0:-1]]))
     if pts:
         add_free_covering(self, np.vstack(pts))
 
@@ -289,7 +296,7 @@ def _free_cylinder(self, p1, p2, r):
     pts = []
     if self.canvas.dim == 2 and abs(w[1]) > 0.999:
         # a 2-D case: the cylinder across the x-z plane is its circles in that plane
-        _free_circles_2d(self, p1, r, nr)
+        _free_circles_2d(self, p1, r, nr, w[1])
         return
     for j in range(0, nl + 1):
         for i in range(1, nr + 1):

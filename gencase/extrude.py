@@ -110,8 +110,9 @@ def free_points_2d(q, v, closed, dp, y0):
     """Free draw mode particles of the polyline q extruded by v in a 2-D case (the plane
     y = y0; probe 79_extrude_freedraw_2d): the section of every quad by that plane, a
     segment of length L, gets round(L/dp) equal intervals; a section along z is drawn as
-    its two halves of round(L/2/dp) intervals each.  Points are drawn and removed as in
-    free_points.  A polyline whose extrusion does not reach the plane gives no particle;
+    its two halves of round(L/2/dp) intervals each, the second from its far end back to
+    the middle (the drawing order shows in GenCase's idp order, gencase.free_order).
+    Points are drawn and removed as in free_points.  A polyline whose extrusion does not reach the plane gives no particle;
     None for an extrusion in the plane (GenCase stops: "Quad is a rhomboid too sharp")."""
     if v[1] == 0:
         return None
@@ -123,9 +124,10 @@ def free_points_2d(q, v, closed, dp, y0):
     pieces = []
     for a, b in segments(sec, closed):
         halves = [(a, (a + b) / 2), ((a + b) / 2, b)] if a[0] == b[0] else [(a, b)]
-        for c, d in halves:
+        for h, (c, d) in enumerate(halves):
             n = max(1, int(np.floor(np.linalg.norm(d - c) / dp + 0.5)))
-            pieces.append(c + (np.arange(n + 1)[:, None] / n) * (d - c))
+            points = c + (np.arange(n + 1)[:, None] / n) * (d - c)
+            pieces.append(points[::-1] if h else points)
     return _drawn_in_order(pieces, dp)
 
 
