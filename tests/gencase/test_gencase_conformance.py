@@ -17,13 +17,8 @@ PROBES = sorted(d for d in os.listdir(CONFORMANCE)
 KNOWN_DIFFERENT = {"85_cylinder_oblique", "87_filestl_autofill_rotated"}
 
 
-# probes whose particles match but whose idp order differs in places: in a 2-D case GenCase
-# orders some free particles of an x slice ahead of their z order (gencase.free_order)
-IDP_DIFFERENT = {"79_extrude_freedraw_2d"}
-
-
 def test_all_probes_present():
-    assert len(PROBES) == 76
+    assert len(PROBES) == 77
 
 
 PARAMS = [pytest.param(p, marks=pytest.mark.xfail(
@@ -38,7 +33,7 @@ def test_probe(probe, tmp_path, checker):
     assert main(args) == 0
     ours = checker.read_ours(str(tmp_path / "case.h5"))
     lines = []
-    ok = checker.compare(pdir, ours, strict_idp=probe not in IDP_DIFFERENT, out=lines.append)
+    ok = checker.compare(pdir, ours, strict_idp=True, out=lines.append)
     assert ok, "\n".join(lines)
 
 

@@ -46,16 +46,13 @@ def test_example(path, tmp_path, capsys):
 # dp; see tests/data/gencase_examples/SOURCE.md.  GenCase v5.0 stops on the other three
 # (ReverseFlow and Waves2D: the v5.4 <densitydepth>; CurrentHull: Hull.vtk is missing).
 # FlowFrCylinder_Re200 draws its cylinder in free draw mode (rings from +z, the fluid node at
-# its centre kept): its particles are GenCase's; their idp order is too but for 21 of the
-# cylinder's 1298 particles (2-D, conformance README note 29).
+# its centre kept; idp order by the conformance README's note 29).
 IDENTICAL = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data",
                          "gencase_examples")
 IDENTICAL_CASES = sorted(d for d in os.listdir(IDENTICAL)
                          if os.path.exists(os.path.join(IDENTICAL, d, "expected.json")))
 
 
-IDP_DIFFERENT = {"mdbc__05_FlowCylinder__CaseFlowFrCylinder_Re200_Def",
-                 "others__Variables__CaseFlowFrCylinder"}
 LARGE = {"mdbc__04_Dambreak__CaseDamBreak3D_Def"}     # 1 million particles
 
 
@@ -73,7 +70,7 @@ def test_example_identical_to_gencase(key, tmp_path, checker, capsys):
                  "--quiet"]) == 0, capsys.readouterr().err
     lines = []
     ours = checker.read_ours(str(tmp_path / "case.h5"))
-    assert checker.compare(pdir, ours, strict_idp=key not in IDP_DIFFERENT,
+    assert checker.compare(pdir, ours, strict_idp=True,
                            out=lines.append), "\n".join(lines)
     summary = json.loads((tmp_path / "case.json").read_text())
     assert summary["gencase_summary"] == exp["gencase_summary"]
