@@ -280,7 +280,8 @@ def _free_circles_2d(self, centre, r, nr, axis_y=1.0):
 def _free_cylinder(self, p1, p2, r):
     """Free draw mode cylinder: rings at i*dp (i = 1..r/dp) on every level j*dp above p1
     (j = 0..L/dp; 67_freedraw_over_fluid, and 45_freedrawmode where a wall drawn later on
-    the lattice takes the place of the bottom level)."""
+    the lattice takes the place of the bottom level), each from the point of its start
+    direction u (91_free_cylinder_axes)."""
     dp = self.canvas.dp
     axis = p2 - p1
     L = np.linalg.norm(axis)
@@ -288,8 +289,12 @@ def _free_cylinder(self, p1, p2, r):
     tmp = np.array([1.0, 0, 0]) if abs(w[0]) < 0.9 else np.array([0, 1.0, 0])
     u = np.cross(w, tmp)
     u /= np.linalg.norm(u)
+    # GenCase starts the rings of a cylinder along z at +x and of one along y at +z, at
+    # -x and -z when it is drawn towards -z or -y
     if abs(w[2]) > 0.9:
-        u = np.array([1.0, 0, 0])
+        u = np.array([np.sign(w[2]), 0, 0])
+    elif abs(w[1]) > 0.9:
+        u = np.array([0, 0, np.sign(w[1])])
     v = np.cross(w, u)
     nr = int(np.floor(r / dp + 0.5 + 1e-9))
     nl = int(np.floor(L / dp + 0.5 + 1e-9))
