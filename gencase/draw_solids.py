@@ -234,13 +234,15 @@ def _ring(rho, z, centre, frame):
 
 
 def _free_sphere(self, c, r):
-    """Free draw mode sphere (45_freedrawmode): shells at i*dp (i = 1..r/dp), each with
-    latitude rings every pi/m (m the even number >= pi*R, from the north pole down to,
-    not including, the south pole)."""
+    """Free draw mode sphere (45_freedrawmode): shells of radius R = r*i/nr (i = 1..nr,
+    nr from _intervals), each with latitude rings every pi/m (m the even number >= pi*R,
+    from the north pole down to, not including, the south pole).  GenCase removes some of
+    the points of a shell closer than 0.75 dp to one another (radius not a multiple of
+    dp); gencase keeps them (conformance README note 26)."""
     dp = self.canvas.dp
     frame = (np.array([1.0, 0, 0]), np.array([0, 1.0, 0]), np.array([0, 0, 1.0]))
     pts = []
-    nr = int(np.floor(r / dp + 0.5 + 1e-9))
+    nr = _intervals(r, dp)
     if self.canvas.dim == 2:
         # a 2-D case: the sphere's circles in the x-z plane of the domain
         _free_circles_2d(self, c, r, nr)
@@ -277,11 +279,19 @@ def _free_circles_2d(self, centre, r, nr, axis_y=1.0):
         add_free_covering(self, np.vstack(pts))
 
 
+def _intervals(length, dp):
+    """Intervals of at most dp GenCase cuts a free cylinder's radius or length into:
+    trunc(length/dp), one more where that many dp fall short of the length (radius 4.43 dp
+    gets 5; 0.07/0.01 = 7.000000000000001 gets 7; 91_free_cylinder_axes)."""
+    n = int(length / dp)
+    return max(1, n + 1 if n * dp < length else n)
+
+
 def _free_cylinder(self, p1, p2, r):
-    """Free draw mode cylinder: rings at i*dp (i = 1..r/dp) on every level j*dp above p1
-    (j = 0..L/dp; 67_freedraw_over_fluid, and 45_freedrawmode where a wall drawn later on
-    the lattice takes the place of the bottom level), each from the point of its start
-    direction u (91_free_cylinder_axes)."""
+    """Free draw mode cylinder: rings of radius r*i/nr (i = 1..nr) on every level L*j/nl
+    above p1 (j = 0..nl, nr and nl from _intervals; 67_freedraw_over_fluid, and
+    45_freedrawmode where a wall drawn later on the lattice takes the place of the bottom
+    level), each from the point of its start direction u (91_free_cylinder_axes)."""
     dp = self.canvas.dp
     axis = p2 - p1
     L = np.linalg.norm(axis)
@@ -296,8 +306,7 @@ def _free_cylinder(self, p1, p2, r):
     elif abs(w[1]) > 0.9:
         u = np.array([0, 0, np.sign(w[1])])
     v = np.cross(w, u)
-    nr = int(np.floor(r / dp + 0.5 + 1e-9))
-    nl = int(np.floor(L / dp + 0.5 + 1e-9))
+    nr, nl = _intervals(r, dp), _intervals(L, dp)
     pts = []
     if self.canvas.dim == 2 and abs(w[1]) > 0.999:
         # a 2-D case: the cylinder across the x-z plane is its circles in that plane
