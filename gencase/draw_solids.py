@@ -236,26 +236,29 @@ def _ring(rho, z, centre, frame):
 def _free_sphere(self, c, r):
     """Free draw mode sphere (45_freedrawmode): shells of radius R = r*i/nr (i = 1..nr,
     nr from _intervals), each with latitude rings every pi/m (m the even number >= pi*R,
-    from the north pole down to, not including, the south pole).  GenCase removes some of
-    the points of a shell closer than 0.75 dp to one another (radius not a multiple of
-    dp); gencase keeps them (conformance README note 26)."""
+    from the north pole down to, not including, the south pole), drawn ring after ring
+    from the south: a ring's points remove those of the rings drawn before it closer than
+    extrude.FREE_MIN_DIST*dp (radius not a multiple of dp: rings 0.734 dp apart on a shell
+    of 0.959 dp; conformance README note 26)."""
     dp = self.canvas.dp
     frame = (np.array([1.0, 0, 0]), np.array([0, 1.0, 0]), np.array([0, 0, 1.0]))
-    pts = []
     nr = _intervals(r, dp)
     if self.canvas.dim == 2:
         # a 2-D case: the sphere's circles in the x-z plane of the domain
         _free_circles_2d(self, c, r, nr)
         return
+    rings = []
     for i in range(1, nr + 1):
         R = r * i / nr
         Rd = R / dp
         m = int(2 * np.ceil(np.pi * Rd / 2 - 1e-9))
-        for k in range(m):
+        for k in range(m - 1, -1, -1):
             th = np.pi * k / m
-            pts.append(_ring(Rd * np.sin(th), R * np.cos(th) / dp, c / dp, frame) * dp)
-    if pts:
-        add_free_covering(self, np.vstack(pts))
+            rings.append(_ring(Rd * np.sin(th), R * np.cos(th) / dp, c / dp, frame) * dp)
+    kept, every = extrude.drawn_in_order(rings, dp)
+    erase_near_free(self, every, 0)
+    erase_near_free(self, kept, FREE_COVERED)
+    add_free(self, kept)
 
 
 def _free_circles_2d(self, centre, r, nr, axis_y=1.0):

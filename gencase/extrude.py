@@ -103,7 +103,7 @@ def free_points(polylines, v, closed, dp):
             na, nb = quad_intervals(a, b, v, dp)
             i, j = np.meshgrid(np.arange(na + 1), np.arange(nb + 1), indexing="ij")
             pieces.append(a + (i.reshape(-1, 1) / na) * (b - a) + (j.reshape(-1, 1) / nb) * v)
-    return _drawn_in_order(pieces, dp)
+    return drawn_in_order(pieces, dp)
 
 
 def free_points_2d(q, v, closed, dp, y0):
@@ -128,10 +128,10 @@ def free_points_2d(q, v, closed, dp, y0):
             n = max(1, int(np.floor(np.linalg.norm(d - c) / dp + 0.5)))
             points = c + (np.arange(n + 1)[:, None] / n) * (d - c)
             pieces.append(points[::-1] if h else points)
-    return _drawn_in_order(pieces, dp)
+    return drawn_in_order(pieces, dp)
 
 
-def _drawn_in_order(pieces, dp):
+def drawn_in_order(pieces, dp):
     """Points of the pieces (each (k,3)) drawn one after another, each removing the points
     kept before it closer than FREE_MIN_DIST*dp: (kept (N,3), every point drawn (M,3))."""
     kept = np.zeros((0, 3))
