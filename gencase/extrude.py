@@ -108,12 +108,15 @@ def free_points(polylines, v, closed, dp):
 
 def free_points_2d(q, v, closed, dp, y0):
     """Free draw mode particles of the polyline q extruded by v in a 2-D case (the plane
-    y = y0; probe 79_extrude_freedraw_2d): the section of every quad by that plane, a
-    segment of length L, gets round(L/dp) equal intervals; a section along z is drawn as
-    its two halves of round(L/2/dp) intervals each, the second from its far end back to
-    the middle (the drawing order shows in GenCase's idp order, gencase.free_order).
-    Points are drawn and removed as in free_points.  A polyline whose extrusion does not reach the plane gives no particle;
-    None for an extrusion in the plane (GenCase stops: "Quad is a rhomboid too sharp")."""
+    y = y0; probes 79_extrude_freedraw_2d, 95_free_extrude_2d_rounding): the section of
+    every quad by that plane, a segment of length L, gets rint(L/dp) equal intervals
+    (rounded half to even: 4.5 dp gets 4); a section along z is drawn as its two halves,
+    each of rint(half/dp) intervals (a section of 5 dp as 2.5000000000000004 and
+    2.4999999999999996: 3 and 2), the second from its far end back to the middle (the
+    drawing order shows in GenCase's idp order, gencase.free_order).  Points are drawn
+    and removed as in free_points.  A polyline whose extrusion does not reach the plane
+    gives no particle; None for an extrusion in the plane (GenCase stops: "Quad is a
+    rhomboid too sharp")."""
     if v[1] == 0:
         return None
     t = (y0 - q[:, 1]) / v[1]
@@ -125,7 +128,7 @@ def free_points_2d(q, v, closed, dp, y0):
     for a, b in segments(sec, closed):
         halves = [(a, (a + b) / 2), ((a + b) / 2, b)] if a[0] == b[0] else [(a, b)]
         for h, (c, d) in enumerate(halves):
-            n = max(1, int(np.floor(np.linalg.norm(d - c) / dp + 0.5)))
+            n = max(1, int(np.rint(np.linalg.norm(d - c) / dp)))
             points = c + (np.arange(n + 1)[:, None] / n) * (d - c)
             pieces.append(points[::-1] if h else points)
     return drawn_in_order(pieces, dp)
