@@ -299,15 +299,13 @@ def _free_cylinder(self, p1, p2, r):
     axis = p2 - p1
     L = np.linalg.norm(axis)
     w = axis / L
-    tmp = np.array([1.0, 0, 0]) if abs(w[0]) < 0.9 else np.array([0, 1.0, 0])
-    u = np.cross(w, tmp)
-    u /= np.linalg.norm(u)
-    # GenCase starts the rings of a cylinder along z at +x and of one along y at +z, at
-    # -x and -z when it is drawn towards -z or -y
-    if abs(w[2]) > 0.9:
+    # the direction GenCase starts every ring from: +x along z (-x towards -z), x cross w
+    # for an axis with no x component, w cross y otherwise (probes 91 and 96)
+    if w[0] == 0 and w[1] == 0:
         u = np.array([np.sign(w[2]), 0, 0])
-    elif abs(w[1]) > 0.9:
-        u = np.array([0, 0, np.sign(w[1])])
+    else:
+        u = np.cross([1.0, 0, 0], w) if w[0] == 0 else np.cross(w, [0, 1.0, 0])
+        u /= np.linalg.norm(u)
     v = np.cross(w, u)
     nr, nl = _intervals(r, dp), _intervals(L, dp)
     pts = []
