@@ -394,6 +394,30 @@ def paint_solid(self, verts, faces_idx, node, masked=frozenset()):
     self.paint(fn)
 
 
+def settle_free_lids(canvas, free_points):
+    """The lids the final free particles leave on the lattice: GenCase marks the empty
+    nodes closer than extrude.FREE_MIN_DIST*dp to the free particles kept once every
+    drawing is done, so a free particle removed by a later drawing leaves no lid
+    (97_free_points; the nodes it emptied stay empty)."""
+    for g in canvas.all_grids():
+        g.codes[g.codes == FREE_COVERED] = 0
+        for P, _ in free_points:
+            if len(P):
+                _set_near(g, P, FREE_COVERED)
+
+
+def _set_near(g, P, code):
+    """Sets the nodes of grid g closer than extrude.FREE_MIN_DIST*dp to the points P to
+    code."""
+    base = np.floor((P - g.origin) / g.dp - extrude.FREE_MIN_DIST).astype(np.int64)
+    r2 = (extrude.FREE_MIN_DIST * g.dp) ** 2
+    for off in np.ndindex(3, 3, 3):
+        k = base + np.array(off)
+        hit = (((g.pos(k) - P) ** 2).sum(1) < r2) & np.all((k >= 0) & (k < g.n), axis=1)
+        k = k[hit]
+        g.codes[k[:, 0], k[:, 1], k[:, 2]] = code
+
+
 def erase_near_free(self, P, code):
     """Sets the lattice nodes closer than extrude.FREE_MIN_DIST*dp to the free particles P
     to code: 0 (void) for every point drawn, then grid.FREE_COVERED for the points kept,
@@ -402,13 +426,7 @@ def erase_near_free(self, P, code):
     if not self.drawpoints or self.kind == "void" or len(P) == 0:
         return
     for g in self.canvas.all_grids() or self.grids():
-        base = np.floor((P - g.origin) / g.dp - extrude.FREE_MIN_DIST).astype(np.int64)
-        r2 = (extrude.FREE_MIN_DIST * g.dp) ** 2
-        for off in np.ndindex(3, 3, 3):
-            k = base + np.array(off)
-            hit = (((g.pos(k) - P) ** 2).sum(1) < r2) & np.all((k >= 0) & (k < g.n), axis=1)
-            k = k[hit]
-            g.codes[k[:, 0], k[:, 1], k[:, 2]] = code
+        _set_near(g, P, code)
 
 
 HANDLERS = {

@@ -17,7 +17,7 @@ def h_drawpoint(self, node):
     self.check_attrs(node, {"x", "y", "z"})
     p = self.transform(self.xyz(node))
     if self.freedraw:
-        return add_free(self, p)
+        return _free_points(self, p)
     self.paint(lambda g: shapes.points_mask(g, p))
 
 
@@ -25,8 +25,19 @@ def h_drawpoints(self, node):
     self.check_children(node, {"point"})
     p = self.transform(np.array(self.points(node)))
     if self.freedraw:
-        return add_free(self, p)
+        return _free_points(self, p)
     self.paint(lambda g: shapes.points_mask(g, p))
+
+
+def _free_points(self, p):
+    """Free draw mode points: each drawn on its own, removing the points drawn before it
+    closer than extrude.FREE_MIN_DIST*dp (in one <drawpoints> too), the lattice nodes
+    near every point emptied as for a free extrusion."""
+    kept, every = extrude.drawn_in_order([q[None, :] for q in np.atleast_2d(p)],
+                                         self.canvas.dp)
+    erase_near_free(self, every, 0)
+    erase_near_free(self, kept, FREE_COVERED)
+    return add_free(self, kept)
 
 
 def _lines(self, pts):

@@ -11,6 +11,7 @@ import numpy as np
 
 from sphsolver.io import TYPE_FLUID, MkBlock
 
+from .draw_solids import settle_free_lids
 from .free_order import free_order
 from .grid import FREE_COVERED
 
@@ -32,6 +33,7 @@ class ParticleGathering:
     def gather(self):
         """Particles in GenCase's idp order, with the depth of every fluid particle.
         Vectorised over the grid: one pass per mk code, no sort of the particles."""
+        settle_free_lids(self.canvas, self.interp.free_points)
         g = self.canvas.all_grids()[0]
         flat = g.codes.ravel()
         counts = np.bincount(flat, minlength=1)
