@@ -142,8 +142,11 @@ def _cylinder_triangles(p1, p2, r, mask, nside=24):
 def _free_box(self, lo, hi, faces):
     """Free draw mode box (80_freedraw_boxes): on every axis ceil(size/dp) equal intervals
     from corner to corner, the quotient in plain double precision (a size of 4 dp given as
-    0.1 to 0.1 + 0.2 with dp 0.05 gets 5); the faces drawn, or the whole grid if solid."""
+    0.1 to 0.1 + 0.2 with dp 0.05 gets 5); the faces drawn, or the whole grid if solid.
+    Faces in a 2-D case: _free_box_faces_2d."""
     dp = self.canvas.dp
+    if self.canvas.dim == 2 and faces is not None:
+        return _free_box_faces_2d(self, lo, hi, faces)
     n = np.maximum(np.ceil((hi - lo) / dp).astype(int), 0)
     axes = [lo[d] + np.arange(n[d] + 1) * ((hi[d] - lo[d]) / n[d] if n[d] else 0)
             for d in range(3)]
@@ -155,6 +158,30 @@ def _free_box(self, lo, hi, faces):
             keep |= np.isclose(P[:, ax], hi[ax] if side else lo[ax])
         P = P[keep]
     add_free_covering(self, self.transform(P))
+
+
+def _free_box_faces_2d(self, lo, hi, faces):
+    """Free draw mode box faces in a 2-D case (98_free_box_faces_2d): the sections of the
+    bottom, top, right and left faces by the plane, drawn in that order as sections of a
+    free extrusion (extrude.section_pieces: rint(L/dp) intervals, a face along z as two
+    halves), the right face's second half from the middle up; later points remove earlier
+    ones closer than extrude.FREE_MIN_DIST*dp (the corners drawn once)."""
+    y0 = self.canvas.pmin[1]
+    corner = {"bottom": ((lo[0], lo[2]), (hi[0], lo[2])), "top": ((lo[0], hi[2]), (hi[0], hi[2])),
+              "right": ((hi[0], lo[2]), (hi[0], hi[2])), "left": ((lo[0], lo[2]), (lo[0], hi[2]))}
+    pieces = []
+    for face in ("bottom", "top", "right", "left"):
+        if face in faces:
+            (ax, az), (bx, bz) = corner[face]
+            drawn = extrude.section_pieces(np.array([ax, y0, az]), np.array([bx, y0, bz]),
+                                           self.canvas.dp)
+            if face == "right" and len(drawn) == 2:
+                drawn = [drawn[0], drawn[1][::-1]]
+            pieces += drawn
+    kept, every = extrude.drawn_in_order(pieces, self.canvas.dp)
+    erase_near_free(self, self.transform(every), 0)
+    erase_near_free(self, self.transform(kept), FREE_COVERED)
+    add_free(self, self.transform(kept))
 
 
 def drop_free_near(self, g, lo, hi, mask):

@@ -126,12 +126,21 @@ def free_points_2d(q, v, closed, dp, y0):
     sec[:, 1] = y0
     pieces = []
     for a, b in segments(sec, closed):
-        halves = [(a, (a + b) / 2), ((a + b) / 2, b)] if a[0] == b[0] else [(a, b)]
-        for h, (c, d) in enumerate(halves):
-            n = max(1, int(np.rint(np.linalg.norm(d - c) / dp)))
-            points = c + (np.arange(n + 1)[:, None] / n) * (d - c)
-            pieces.append(points[::-1] if h else points)
+        pieces += section_pieces(a, b, dp)
     return drawn_in_order(pieces, dp)
+
+
+def section_pieces(a, b, dp):
+    """The points GenCase draws on the segment a-b of a 2-D section, in drawing order:
+    rint(L/dp) equal intervals, or for a segment along z its two halves, each of
+    rint(half/dp) intervals, the second from b back to the middle (free_points_2d)."""
+    pieces = []
+    halves = [(a, (a + b) / 2), ((a + b) / 2, b)] if a[0] == b[0] else [(a, b)]
+    for h, (c, d) in enumerate(halves):
+        n = max(1, int(np.rint(np.linalg.norm(d - c) / dp)))
+        points = c + (np.arange(n + 1)[:, None] / n) * (d - c)
+        pieces.append(points[::-1] if h else points)
+    return pieces
 
 
 def drawn_in_order(pieces, dp):
