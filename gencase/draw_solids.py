@@ -140,14 +140,15 @@ def _cylinder_triangles(p1, p2, r, mask, nside=24):
 
 
 def _free_box(self, lo, hi, faces):
-    """Free draw mode box (80_freedraw_boxes): on every axis ceil(size/dp) equal intervals
-    from corner to corner, the quotient in plain double precision (a size of 4 dp given as
-    0.1 to 0.1 + 0.2 with dp 0.05 gets 5); the faces drawn, or the whole grid if solid.
+    """Free draw mode box (80_freedraw_boxes): on every axis extrude.free_intervals(size)
+    equal intervals from corner to corner (a size of 4 dp given as 0.1 to 0.1 + 0.2 with
+    dp 0.05 gets 5); the faces drawn, or the whole grid if solid.
     Faces in a 2-D case: _free_box_faces_2d."""
     dp = self.canvas.dp
     if self.canvas.dim == 2 and faces is not None:
         return _free_box_faces_2d(self, lo, hi, faces)
-    n = np.maximum(np.ceil((hi - lo) / dp).astype(int), 0)
+    n = np.array([extrude.free_intervals(hi[d] - lo[d], dp) if hi[d] > lo[d] else 0
+                  for d in range(3)])
     axes = [lo[d] + np.arange(n[d] + 1) * ((hi[d] - lo[d]) / n[d] if n[d] else 0)
             for d in range(3)]
     P = np.stack(np.meshgrid(*axes, indexing="ij"), -1).reshape(-1, 3)
@@ -167,8 +168,10 @@ def _free_box_faces_2d(self, lo, hi, faces):
     halves), the right face's second half from the middle up; later points remove earlier
     ones closer than extrude.FREE_MIN_DIST*dp (the corners drawn once)."""
     y0 = self.canvas.pmin[1]
-    corner = {"bottom": ((lo[0], lo[2]), (hi[0], lo[2])), "top": ((lo[0], hi[2]), (hi[0], hi[2])),
-              "right": ((hi[0], lo[2]), (hi[0], hi[2])), "left": ((lo[0], lo[2]), (lo[0], hi[2]))}
+    corner = {"bottom": ((lo[0], lo[2]), (hi[0], lo[2])),
+              "top": ((lo[0], hi[2]), (hi[0], hi[2])),
+              "right": ((hi[0], lo[2]), (hi[0], hi[2])),
+              "left": ((lo[0], lo[2]), (lo[0], hi[2]))}
     pieces = []
     for face in ("bottom", "top", "right", "left"):
         if face in faces:
@@ -261,15 +264,15 @@ def _ring(rho, z, centre, frame):
 
 
 def _free_sphere(self, c, r):
-    """Free draw mode sphere (45_freedrawmode): shells of radius R = r*i/nr (i = 1..nr,
-    nr from _intervals), each with latitude rings every pi/m (m the even number >= pi*R,
-    from the north pole down to, not including, the south pole), drawn ring after ring
-    from the south: a ring's points remove those of the rings drawn before it closer than
-    extrude.FREE_MIN_DIST*dp (radius not a multiple of dp: rings 0.734 dp apart on a shell
-    of 0.959 dp; conformance README note 26)."""
+    """Free draw mode sphere (45_freedrawmode): shells of radius R = r*i/nr (i = 1..nr, nr =
+    extrude.free_intervals(r)), each with latitude rings every pi/m (m the even number
+    >= pi*R, from the north pole down to, not including, the south pole), drawn ring
+    after ring from the south: a ring's points remove those of the rings drawn before it
+    closer than extrude.FREE_MIN_DIST*dp (radius not a multiple of dp: rings 0.734 dp
+    apart on a shell of 0.959 dp; conformance README note 26)."""
     dp = self.canvas.dp
     frame = (np.array([1.0, 0, 0]), np.array([0, 1.0, 0]), np.array([0, 0, 1.0]))
-    nr = _intervals(r, dp)
+    nr = extrude.free_intervals(r, dp)
     if self.canvas.dim == 2:
         # a 2-D case: the sphere's circles in the x-z plane of the domain
         _free_circles_2d(self, c, r, nr)
@@ -309,17 +312,9 @@ def _free_circles_2d(self, centre, r, nr, axis_y=1.0):
         add_free_covering(self, np.vstack(pts))
 
 
-def _intervals(length, dp):
-    """Intervals of at most dp GenCase cuts a free cylinder's radius or length into:
-    trunc(length/dp), one more where that many dp fall short of the length (radius 4.43 dp
-    gets 5; 0.07/0.01 = 7.000000000000001 gets 7; 91_free_cylinder_axes)."""
-    n = int(length / dp)
-    return max(1, n + 1 if n * dp < length else n)
-
-
 def _free_cylinder(self, p1, p2, r):
     """Free draw mode cylinder: rings of radius r*i/nr (i = 1..nr) on every level L*j/nl
-    above p1 (j = 0..nl, nr and nl from _intervals; 67_freedraw_over_fluid, and
+    above p1 (j = 0..nl, nr and nl from extrude.free_intervals; 67_freedraw_over_fluid, and
     45_freedrawmode where a wall drawn later on the lattice takes the place of the bottom
     level), each from the point of its start direction u (91_free_cylinder_axes)."""
     dp = self.canvas.dp
@@ -334,7 +329,7 @@ def _free_cylinder(self, p1, p2, r):
         u = np.cross([1.0, 0, 0], w) if w[0] == 0 else np.cross(w, [0, 1.0, 0])
         u /= np.linalg.norm(u)
     v = np.cross(w, u)
-    nr, nl = _intervals(r, dp), _intervals(L, dp)
+    nr, nl = extrude.free_intervals(r, dp), extrude.free_intervals(L, dp)
     pts = []
     if self.canvas.dim == 2 and abs(w[1]) > 0.999:
         # a 2-D case: the cylinder across the x-z plane is its circles in that plane

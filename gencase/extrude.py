@@ -8,7 +8,8 @@ mitred corners (conformance probe 21_extrude).
 In free draw mode (``<setfrdrawmode auto="true">``) GenCase puts particles on each quad
 off the lattice (probe 64_extrude_freedraw): a quad with sides a (the segment) and b (the
 extrusion) gets the (na+1) x (nb+1) points p0 + i*a/na + j*b/nb with
-na = ceil(|a|/dp), nb = ceil(|b|/dp); quads sharing an edge share its points (drawn once).
+na, nb = free_intervals(|a|), free_intervals(|b|); quads sharing an edge share its points
+(drawn once).
 The free particles take the place of the lattice nodes closer than 0.75 dp to them.
 Each layer of ``<layers vdp>`` is the polyline offset as on the lattice, drawn the same
 way; a quad whose points would be closer than 0.75 dp along a side stops GenCase
@@ -69,11 +70,20 @@ def surface_triangles(q, v, closed):
     return tris
 
 
+def free_intervals(length, dp):
+    """Intervals of at most dp GenCase cuts a free-drawn length (m) into: n = trunc(
+    length/dp), one more where n dp fall short of the length, in double precision
+    (4.43 dp gets 5; 0.07/0.01 = 7.000000000000001 gets 7, 0.20000000000000004/0.05 gets
+    5; probes 80, 92 and 93)."""
+    n = int(length / dp)
+    return max(1, n + 1 if n * dp < length else n)
+
+
 def quad_intervals(a, b, v, dp):
-    """Intervals of a free-drawn quad (segment a-b extruded by v) along its two sides:
-    ceil(side/dp), the sides measured between its corners in plain double precision."""
-    return (max(1, int(np.ceil(np.linalg.norm(b - a) / dp))),
-            max(1, int(np.ceil(np.linalg.norm((a + v) - a) / dp))))
+    """Intervals of a free-drawn quad (segment a-b extruded by v) along its two sides,
+    free_intervals of the sides measured between its corners."""
+    return (free_intervals(np.linalg.norm(b - a), dp),
+            free_intervals(np.linalg.norm((a + v) - a), dp))
 
 
 def too_sharp(polylines, v, closed, dp):
@@ -90,13 +100,14 @@ def too_sharp(polylines, v, closed, dp):
 
 
 def free_points(polylines, v, closed, dp):
-    """Free draw mode particles of the polylines (one per layer, each (n,3)) extruded by v:
-    on every quad a grid of ceil(side/dp) intervals per side, the sides measured between
-    the quad's corners in plain double precision (an extrusion of 0.2 from y = 0.1 with
-    dp 0.05 gets 5), drawn quad after quad; a quad's points remove the points of the quads
-    before it that lie closer than FREE_MIN_DIST*dp (at a corner of the polyline the later
-    segment's points stay; on a shared edge its points are drawn once).  Returns (kept
-    (N,3), every point drawn (M,3)): the lattice nodes near any point drawn are erased."""
+    """Free draw mode particles of the polylines (one per layer, each (n,3)) extruded by v: on
+    every quad a grid of free_intervals(side) intervals per side, the sides measured
+    between the quad's corners (an extrusion of 0.2 from y = 0.1 with dp 0.05 gets 5,
+    one of 0.07 with dp 0.01 gets 7), drawn quad after quad; a quad's points remove the
+    points of the quads before it that lie closer than FREE_MIN_DIST*dp (at a corner of
+    the polyline the later segment's points stay; on a shared edge its points are drawn
+    once). Returns (kept (N,3), every point drawn (M,3)): the lattice nodes near any
+    point drawn are erased."""
     pieces = []
     for q in polylines:
         for a, b in segments(q, closed):

@@ -18,7 +18,7 @@ KNOWN_DIFFERENT = {"85_cylinder_oblique", "87_filestl_autofill_rotated"}
 
 
 def test_all_probes_present():
-    assert len(PROBES) == 85
+    assert len(PROBES) == 86
 
 
 PARAMS = [pytest.param(p, marks=pytest.mark.xfail(
