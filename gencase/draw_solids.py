@@ -140,11 +140,15 @@ def _cylinder_triangles(p1, p2, r, mask, nside=24):
 
 
 def _free_box(self, lo, hi, faces):
-    """Free draw mode box (80_freedraw_boxes): on every axis ceil(size/dp) equal intervals
-    from corner to corner, the quotient in plain double precision (a size of 4 dp given as
-    0.1 to 0.1 + 0.2 with dp 0.05 gets 5); the faces drawn, or the whole grid if solid."""
+    """Free draw mode box (80_freedraw_boxes): on every axis extrude.free_intervals(size)
+    equal intervals from corner to corner (a size of 4 dp given as 0.1 to 0.1 + 0.2 with
+    dp 0.05 gets 5); the faces drawn, or the whole grid if solid.
+    Faces in a 2-D case: _free_box_faces_2d."""
     dp = self.canvas.dp
-    n = np.maximum(np.ceil((hi - lo) / dp).astype(int), 0)
+    if self.canvas.dim == 2 and faces is not None:
+        return _free_box_faces_2d(self, lo, hi, faces)
+    n = np.array([extrude.free_intervals(hi[d] - lo[d], dp) if hi[d] > lo[d] else 0
+                  for d in range(3)])
     axes = [lo[d] + np.arange(n[d] + 1) * ((hi[d] - lo[d]) / n[d] if n[d] else 0)
             for d in range(3)]
     P = np.stack(np.meshgrid(*axes, indexing="ij"), -1).reshape(-1, 3)
@@ -155,6 +159,32 @@ def _free_box(self, lo, hi, faces):
             keep |= np.isclose(P[:, ax], hi[ax] if side else lo[ax])
         P = P[keep]
     add_free_covering(self, self.transform(P))
+
+
+def _free_box_faces_2d(self, lo, hi, faces):
+    """Free draw mode box faces in a 2-D case (98_free_box_faces_2d): the sections of the
+    bottom, top, right and left faces by the plane, drawn in that order as sections of a
+    free extrusion (extrude.section_pieces: rint(L/dp) intervals, a face along z as two
+    halves), the right face's second half from the middle up; later points remove earlier
+    ones closer than extrude.FREE_MIN_DIST*dp (the corners drawn once)."""
+    y0 = self.canvas.pmin[1]
+    corner = {"bottom": ((lo[0], lo[2]), (hi[0], lo[2])),
+              "top": ((lo[0], hi[2]), (hi[0], hi[2])),
+              "right": ((hi[0], lo[2]), (hi[0], hi[2])),
+              "left": ((lo[0], lo[2]), (lo[0], hi[2]))}
+    pieces = []
+    for face in ("bottom", "top", "right", "left"):
+        if face in faces:
+            (ax, az), (bx, bz) = corner[face]
+            drawn = extrude.section_pieces(np.array([ax, y0, az]), np.array([bx, y0, bz]),
+                                           self.canvas.dp)
+            if face == "right" and len(drawn) == 2:
+                drawn = [drawn[0], drawn[1][::-1]]
+            pieces += drawn
+    kept, every = extrude.drawn_in_order(pieces, self.canvas.dp)
+    erase_near_free(self, self.transform(every), 0)
+    erase_near_free(self, self.transform(kept), FREE_COVERED)
+    add_free(self, self.transform(kept))
 
 
 def drop_free_near(self, g, lo, hi, mask):
@@ -234,62 +264,76 @@ def _ring(rho, z, centre, frame):
 
 
 def _free_sphere(self, c, r):
-    """Free draw mode sphere (45_freedrawmode): shells at i*dp (i = 1..r/dp), each with
-    latitude rings every pi/m (m the even number >= pi*R, from the north pole down to,
-    not including, the south pole)."""
+    """Free draw mode sphere (45_freedrawmode): shells of radius R = r*i/nr (i = 1..nr, nr =
+    extrude.free_intervals(r)), each with latitude rings every pi/m (m the even number
+    >= pi*R, from the north pole down to, not including, the south pole), drawn ring
+    after ring from the south: a ring's points remove those of the rings drawn before it
+    closer than extrude.FREE_MIN_DIST*dp (radius not a multiple of dp: rings 0.734 dp
+    apart on a shell of 0.959 dp; conformance README note 26)."""
     dp = self.canvas.dp
     frame = (np.array([1.0, 0, 0]), np.array([0, 1.0, 0]), np.array([0, 0, 1.0]))
-    pts = []
-    nr = int(np.floor(r / dp + 0.5 + 1e-9))
+    nr = extrude.free_intervals(r, dp)
     if self.canvas.dim == 2:
         # a 2-D case: the sphere's circles in the x-z plane of the domain
         _free_circles_2d(self, c, r, nr)
         return
+    rings = []
     for i in range(1, nr + 1):
         R = r * i / nr
         Rd = R / dp
         m = int(2 * np.ceil(np.pi * Rd / 2 - 1e-9))
-        for k in range(m):
+        for k in range(m - 1, -1, -1):
             th = np.pi * k / m
-            pts.append(_ring(Rd * np.sin(th), R * np.cos(th) / dp, c / dp, frame) * dp)
-    if pts:
-        add_free_covering(self, np.vstack(pts))
+            rings.append(_ring(Rd * np.sin(th), R * np.cos(th) / dp, c / dp, frame) * dp)
+    kept, every = extrude.drawn_in_order(rings, dp)
+    erase_near_free(self, every, 0)
+    erase_near_free(self, kept, FREE_COVERED)
+    add_free(self, kept)
 
 
-def _free_circles_2d(self, centre, r, nr):
+def _free_circles_2d(self, centre, r, nr, axis_y=1.0):
     """Free draw mode in a 2-D case: the rings of radius r*i/nr (i = 1..nr) about ``centre``
     in the x-z plane of the domain (a sphere, or a cylinder across that plane), each from
-    the point straight above the centre (mdbc__05_FlowCylinder: a ring of n points has
-    one at +z, so its first point is (n mod 4)/4 of a step past +x)."""
+    the point straight above the centre, or below it for a cylinder drawn towards -y
+    (``axis_y`` < 0), and on round towards -x (mdbc__05_FlowCylinder: a ring of n points
+    has one at +z, so its first point is (n mod 4)/4 of a step past +x; the order of the
+    points decides GenCase's idp order in 2-D, gencase.free_order)."""
     dp = self.canvas.dp
     c2 = centre.copy()
     c2[1] = self.canvas.pmin[1]
-    fr = (np.array([0, 0, 1.0]), np.array([1.0, 0, 0]), np.array([0, 1.0, 0]))
-    pts = [_ring(r * i / nr / dp, 0.0, c2 / dp, fr) * dp for i in range(1, nr + 1)]
+    fr = (np.array([0, 0, 1.0 if axis_y > 0 else -1.0]), np.array([1.0, 0, 0]),
+          np.array([0, 1.0, 0]))
+    pts = []
+    for i in range(1, nr + 1):
+        ring = _ring(r * i / nr / dp, 0.0, c2 / dp, fr) * dp
+        # GenCase goes round from the first point towards -x
+        pts.append(np.concatenate([ring[:1], ring[:0:-1]]))
     if pts:
         add_free_covering(self, np.vstack(pts))
 
 
 def _free_cylinder(self, p1, p2, r):
-    """Free draw mode cylinder: rings at i*dp (i = 1..r/dp) on every level j*dp above p1
-    (j = 0..L/dp; 67_freedraw_over_fluid, and 45_freedrawmode where a wall drawn later on
-    the lattice takes the place of the bottom level)."""
+    """Free draw mode cylinder: rings of radius r*i/nr (i = 1..nr) on every level L*j/nl
+    above p1 (j = 0..nl, nr and nl from extrude.free_intervals; 67_freedraw_over_fluid, and
+    45_freedrawmode where a wall drawn later on the lattice takes the place of the bottom
+    level), each from the point of its start direction u (91_free_cylinder_axes)."""
     dp = self.canvas.dp
     axis = p2 - p1
     L = np.linalg.norm(axis)
     w = axis / L
-    tmp = np.array([1.0, 0, 0]) if abs(w[0]) < 0.9 else np.array([0, 1.0, 0])
-    u = np.cross(w, tmp)
-    u /= np.linalg.norm(u)
-    if abs(w[2]) > 0.9:
-        u = np.array([1.0, 0, 0])
+    # the direction GenCase starts every ring from: +x along z (-x towards -z), x cross w
+    # for an axis with no x component, w cross y otherwise (probes 91 and 96)
+    if w[0] == 0 and w[1] == 0:
+        u = np.array([np.sign(w[2]), 0, 0])
+    else:
+        u = np.cross([1.0, 0, 0], w) if w[0] == 0 else np.cross(w, [0, 1.0, 0])
+        u /= np.linalg.norm(u)
     v = np.cross(w, u)
-    nr = int(np.floor(r / dp + 0.5 + 1e-9))
-    nl = int(np.floor(L / dp + 0.5 + 1e-9))
+    nr, nl = extrude.free_intervals(r, dp), extrude.free_intervals(L, dp)
     pts = []
     if self.canvas.dim == 2 and abs(w[1]) > 0.999:
         # a 2-D case: the cylinder across the x-z plane is its circles in that plane
-        _free_circles_2d(self, p1, r, nr)
+        _free_circles_2d(self, p1, r, nr, w[1])
         return
     for j in range(0, nl + 1):
         for i in range(1, nr + 1):
@@ -372,6 +416,30 @@ def paint_solid(self, verts, faces_idx, node, masked=frozenset()):
     self.paint(fn)
 
 
+def settle_free_lids(canvas, free_points):
+    """The lids the final free particles leave on the lattice: GenCase marks the empty
+    nodes closer than extrude.FREE_MIN_DIST*dp to the free particles kept once every
+    drawing is done, so a free particle removed by a later drawing leaves no lid
+    (97_free_points; the nodes it emptied stay empty)."""
+    for g in canvas.all_grids():
+        g.codes[g.codes == FREE_COVERED] = 0
+        for P, _ in free_points:
+            if len(P):
+                _set_near(g, P, FREE_COVERED)
+
+
+def _set_near(g, P, code):
+    """Sets the nodes of grid g closer than extrude.FREE_MIN_DIST*dp to the points P to
+    code."""
+    base = np.floor((P - g.origin) / g.dp - extrude.FREE_MIN_DIST).astype(np.int64)
+    r2 = (extrude.FREE_MIN_DIST * g.dp) ** 2
+    for off in np.ndindex(3, 3, 3):
+        k = base + np.array(off)
+        hit = (((g.pos(k) - P) ** 2).sum(1) < r2) & np.all((k >= 0) & (k < g.n), axis=1)
+        k = k[hit]
+        g.codes[k[:, 0], k[:, 1], k[:, 2]] = code
+
+
 def erase_near_free(self, P, code):
     """Sets the lattice nodes closer than extrude.FREE_MIN_DIST*dp to the free particles P
     to code: 0 (void) for every point drawn, then grid.FREE_COVERED for the points kept,
@@ -380,13 +448,7 @@ def erase_near_free(self, P, code):
     if not self.drawpoints or self.kind == "void" or len(P) == 0:
         return
     for g in self.canvas.all_grids() or self.grids():
-        base = np.floor((P - g.origin) / g.dp - extrude.FREE_MIN_DIST).astype(np.int64)
-        r2 = (extrude.FREE_MIN_DIST * g.dp) ** 2
-        for off in np.ndindex(3, 3, 3):
-            k = base + np.array(off)
-            hit = (((g.pos(k) - P) ** 2).sum(1) < r2) & np.all((k >= 0) & (k < g.n), axis=1)
-            k = k[hit]
-            g.codes[k[:, 0], k[:, 1], k[:, 2]] = code
+        _set_near(g, P, code)
 
 
 HANDLERS = {
