@@ -325,21 +325,21 @@ def cpu_reference(case, steps, path=None):
     code (:func:`code_fingerprint`), else computed and written there (computed once on any
     x86-64 machine with the same Warp, it spares the GPU machine the CPU run and the CPU
     kernels' compilation)."""
+    if not path:
+        return run_small(case, "cpu", steps)
     n = int(case.particles["pos"].shape[0])
     code = code_fingerprint()
-    if path and os.path.exists(path):
+    fields = ("idp", "pos", "vel", "rho")
+    if os.path.exists(path):
         ref = np.load(path)
         if (int(ref["particles"]) == n and int(ref["steps_asked"]) == steps
                 and "code" in ref.files and str(ref["code"]) == code):
-            snap = {k: ref[k] for k in ("idp", "pos", "vel", "rho")}
-            return snap, float(ref["t"]), int(ref["steps"])
+            return {k: ref[k] for k in fields}, float(ref["t"]), int(ref["steps"])
     snap, t, done = run_small(case, "cpu", steps)
-    if path:
-        os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
-        np.savez_compressed(path + ".tmp.npz", particles=n, steps_asked=steps, t=t, steps=done,
-                            code=code,
-                            **{k: snap[k] for k in ("idp", "pos", "vel", "rho")})
-        os.replace(path + ".tmp.npz", path)
+    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
+    np.savez_compressed(path + ".tmp.npz", particles=n, steps_asked=steps, t=t, steps=done,
+                        code=code, **{k: snap[k] for k in fields})
+    os.replace(path + ".tmp.npz", path)
     return snap, t, done
 
 
