@@ -23,7 +23,8 @@ does (``JNormalsMarrone::ComputeNormalsMarrone``, tolerance t = 1e-4 dp):
       gives n = c - p, unless three distinct corners tie, where n = (intersection of the
       three planes) - p;
     - no pair: n = 0.
-Arithmetic in float64 (positions, shapes), the result rounded to float32 by the caller.
+Arithmetic in float64 (positions, shapes), the result rounded to float32 by the caller; the
+rule runs for all particles at once, pair by pair in the order of the shapes.
 Only 3-D cases: GenCase 5.0.229 stops on a 2-D one ("Exception (JComputeNormals::
 LoadGeometry)" for a 2-D box drawn for normals), so there is nothing to match; gencase records
 the operation as not computed.  Units: m.
@@ -31,30 +32,77 @@ the operation as not computed.  Units: m.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
 TOL_DP = 1e-4
 
 
-def shape_pairs(pos: np.ndarray, tris: np.ndarray, dist: float):
-    """Per particle the kept (shape, u, d, c - q, o) of the module doc: lists of tuples,
-    one list per row of ``pos`` (N, 3) m; ``tris`` (T, 3, 3) m."""
-    out = [[] for _ in range(pos.shape[0])]
-    for s, tri in enumerate(tris):
+@dataclass
+class ShapePairs:
+    """The kept (particle, shape) pairs of the module doc, padded to K per particle: the M
+    particles with at least one pair, their pairs in the order of the shapes.
+
+    rows (M,) int64: row of the particle in ``pos``; valid (M, K) bool: a pair in this
+    column; u (M, K, 3): unit normal of the shape; d (M, K) m: depth behind the shape;
+    cq (M, K, 3) m: c - q; o (M, K) m: e for q inside the shape, -e outside."""
+    rows: np.ndarray
+    valid: np.ndarray
+    u: np.ndarray
+    d: np.ndarray
+    cq: np.ndarray
+    o: np.ndarray
+
+
+def shape_pairs(pos: np.ndarray, tris: np.ndarray, dist: float) -> ShapePairs | None:
+    """The kept (shape, u, d, c - q, o) of the module doc per particle of ``pos`` (N, 3) m;
+    ``tris`` (T, 3, 3) m; None where no particle has one."""
+    parts = []
+    columns = pos.T.copy()
+    for tri in tris:
         u = np.cross(tri[1] - tri[0], tri[2] - tri[0])
         u = u / np.linalg.norm(u)
-        d = (tri[0] - pos) @ u
+        box = near_box(columns, tri, 2 * dist)
+        d = (tri[0] - pos[box]) @ u
         near = (d > 0) & (d <= dist)
-        if not np.any(near):
+        idx, d = box[near], d[near]
+        if not len(idx):
             continue
-        idx = np.flatnonzero(near)
-        q = pos[idx] + d[idx, None] * u
+        q = pos[idx] + d[:, None] * u
         c, inside = nearest_on_triangle(q, tri, u)
         e = np.linalg.norm(c - q, axis=1)
         keep = inside | (e <= dist)
-        for k in np.flatnonzero(keep):
-            out[idx[k]].append((s, u, d[idx[k]], c[k] - q[k], e[k] if inside[k] else -e[k]))
-    return out
+        parts.append((idx[keep], np.broadcast_to(u, (int(keep.sum()), 3)), d[keep],
+                      (c - q)[keep], np.where(inside, e, -e)[keep]))
+    if not parts:
+        return None
+    particle, u, d, cq, o = (np.concatenate(a) for a in zip(*parts))
+    order = np.argsort(particle, kind="stable")
+    particle = particle[order]
+    rows, start, count = np.unique(particle, return_index=True, return_counts=True)
+    group = np.repeat(np.arange(len(rows)), count)
+    col = np.arange(len(particle)) - start[group]
+    m, k = len(rows), int(count.max())
+    valid = np.zeros((m, k), bool)
+    valid[group, col] = True
+    padded = []
+    for a in (u, d, cq, o):
+        out = np.zeros((m, k) + a.shape[1:])
+        out[group, col] = a[order]
+        padded.append(out)
+    return ShapePairs(rows, valid, *padded)
+
+
+def near_box(columns: np.ndarray, tri: np.ndarray, margin: float) -> np.ndarray:
+    """Indices of the points ``columns`` (3, N) m within ``margin`` m of the triangle's
+    bounding box: a kept pair has |p - c| <= d + e <= 2 D, so only these are tested."""
+    lo, hi = tri.min(axis=0) - margin, tri.max(axis=0) + margin
+    inside = np.ones(columns.shape[1], bool)
+    for axis in range(3):
+        inside &= columns[axis] >= lo[axis]
+        inside &= columns[axis] <= hi[axis]
+    return np.flatnonzero(inside)
 
 
 def nearest_on_triangle(q: np.ndarray, tri: np.ndarray, u: np.ndarray):
@@ -75,51 +123,106 @@ def nearest_on_triangle(q: np.ndarray, tri: np.ndarray, u: np.ndarray):
     return point, inside
 
 
-def combine(p: np.ndarray, pairs: list, dist: float, tol: float) -> np.ndarray:
-    """The normal of one particle from its pairs (module doc; ``JNormalsMarrone``)."""
-    ins = [pr for pr in pairs if pr[4] >= -tol]
-    dmin_in = min((pr[2] for pr in ins), default=np.inf)
-    norin = dmin_in <= dist
-    sel = []            # [u, d, corner] per distinct u
-    for _, u, d, cq, o in (ins if norin else pairs):
-        proj = p + u * d
-        corner = proj if norin else proj + cq
-        same = next((k for k, v in enumerate(sel) if np.all(np.abs(v[0] - u) <= tol)), None)
-        if same is None:
-            sel.append([u, d, corner])
-        elif not norin and np.linalg.norm(corner - p) < np.linalg.norm(sel[same][2] - p):
-            sel[same] = [u, d, corner]
-    if norin:
-        near = [v for v in sel if abs(v[1] - dmin_in) <= tol]
-        if len(near) == 1:
-            return near[0][2] - p
-        return sum(v[0] * v[1] for v in near) / len(near)
-    if not sel:
-        return np.zeros(3)
-    dists = [np.linalg.norm(v[2] - p) for v in sel]
-    dmin = np.inf
-    count, first, differ = 0, None, False
-    for v, dd in zip(sel, dists):
-        if abs(dd - dmin) <= tol:
-            count += 1
-            differ |= not np.all(np.abs(first - v[2]) <= tol)
-        elif dd < dmin:
-            dmin, count, first = dd, 1, v[2]
-    if count == 3 and differ:
-        planes = [v for v, dd in zip(sel, dists) if abs(dd - dmin) <= tol][:3]
-        m = np.array([v[0] for v in planes])
-        rhs = np.array([v[0] @ (p + v[0] * v[1]) for v in planes])
-        return np.linalg.solve(m, rhs) - p
-    return sel[int(np.argmin(dists))][2] - p
+def row_norms(x: np.ndarray) -> np.ndarray:
+    """|x| over the last axis, each as ``np.linalg.norm`` of one vector rounds it (a BLAS dot
+    per row; a sum of squares can differ in the last bit and break a tie otherwise)."""
+    return np.sqrt((x[..., None, :] @ x[..., :, None])[..., 0, 0])
+
+
+@dataclass
+class DistinctNormals:
+    """Per particle the pairs kept with a distinct u (module doc), in S slots filled in
+    order: u (M, S, 3) unit normal, d (M, S) m depth, corner (M, S, 3) m (q for inside
+    pairs, else c), used (M, S) bool (slots 0 .. n-1 of each row)."""
+    u: np.ndarray
+    d: np.ndarray
+    corner: np.ndarray
+    used: np.ndarray
+
+    def take(self, index) -> DistinctNormals:
+        """The rows (or slots) ``index`` of every array."""
+        return DistinctNormals(self.u[index], self.d[index], self.corner[index],
+                               self.used[index])
+
+
+def distinct_normals(p: np.ndarray, pr: ShapePairs, use: np.ndarray, norin: np.ndarray,
+                     tol: float) -> DistinctNormals:
+    """The pairs ``use`` (M, K) of each particle ``p`` (M, 3) m, one per distinct u (within
+    ``tol``): the first of them where ``norin``, else the one whose corner is nearest."""
+    m, k = use.shape
+    sel = DistinctNormals(np.zeros((m, k, 3)), np.zeros((m, k)), np.zeros((m, k, 3)),
+                          np.zeros((m, k), bool))
+    count = np.zeros(m, np.int64)
+    for j in range(k):
+        r = np.flatnonzero(use[:, j])
+        u, d, rn = pr.u[r, j], pr.d[r, j], norin[r]
+        proj = p[r] + u * d[:, None]
+        corner = np.where(rn[:, None], proj, proj + pr.cq[r, j])
+        match = sel.used[r, :j] & np.all(np.abs(sel.u[r, :j] - u[:, None, :]) <= tol, axis=2)
+        same = np.argmax(match, axis=1) if j else np.zeros(len(r), np.int64)
+        has = match[np.arange(len(r)), same] if j else np.zeros(len(r), bool)
+        nearer = row_norms(corner - p[r]) < row_norms(sel.corner[r, same] - p[r])
+        put = ~has | (~rn & nearer)
+        rp, sp = r[put], np.where(has, same, count[r])[put]
+        sel.u[rp, sp], sel.d[rp, sp], sel.corner[rp, sp] = u[put], d[put], corner[put]
+        sel.used[rp, sp] = True
+        count[r[~has]] += 1
+    return sel.take(np.s_[:, :max(int(count.max()), 1)])
+
+
+def inside_normals(p: np.ndarray, sel: DistinctNormals, dmin: np.ndarray, tol: float):
+    """Normals (M, 3) m of particles with inside pairs: q - p of the one pair at the
+    smallest depth ``dmin`` (M,), else the mean of d u over the pairs at that depth."""
+    near = sel.used & (np.abs(sel.d - dmin[:, None]) <= tol)
+    n_near = near.sum(axis=1)
+    total = np.zeros_like(p)
+    for s in range(near.shape[1]):
+        total = np.where(near[:, s, None], total + sel.u[:, s] * sel.d[:, s, None], total)
+    first = sel.corner[np.arange(len(p)), np.argmax(near, axis=1)] - p
+    return np.where((n_near == 1)[:, None], first, total / n_near[:, None])
+
+
+def corner_normals(p: np.ndarray, sel: DistinctNormals, tol: float):
+    """Normals (M, 3) m of particles without inside pairs: c - p of the nearest corner, or
+    (intersection of the three planes) - p where three distinct corners tie."""
+    dists = np.where(sel.used, row_norms(sel.corner - p[:, None, :]), np.inf)
+    m = len(p)
+    dmin = np.full(m, np.inf)
+    count = np.zeros(m, np.int64)
+    first = np.zeros_like(p)
+    differ = np.zeros(m, bool)
+    for s in range(dists.shape[1]):
+        dd, corner = dists[:, s], sel.corner[:, s]
+        tie = sel.used[:, s] & (np.abs(dd - dmin) <= tol)
+        count += tie
+        differ |= tie & ~np.all(np.abs(first - corner) <= tol, axis=1)
+        lower = sel.used[:, s] & ~tie & (dd < dmin)
+        dmin = np.where(lower, dd, dmin)
+        count = np.where(lower, 1, count)
+        first = np.where(lower[:, None], corner, first)
+    out = sel.corner[np.arange(m), np.argmin(dists, axis=1)] - p
+    for i in np.flatnonzero((count == 3) & differ):
+        planes = np.flatnonzero(np.abs(dists[i] - dmin[i]) <= tol)[:3]
+        u, d = sel.u[i, planes], sel.d[i, planes]
+        rhs = np.array([u[k] @ (p[i] + u[k] * d[k]) for k in range(3)])
+        out[i] = np.linalg.solve(u, rhs) - p[i]
+    return out
 
 
 def geometry_normals(pos: np.ndarray, tris: np.ndarray, dist: float, dp: float) -> np.ndarray:
     """(N, 3) float64 normals [m] of the particles ``pos`` from the shapes ``tris``."""
     tol = dp * TOL_DP
     out = np.zeros_like(pos)
-    for k, pairs in enumerate(shape_pairs(pos, tris, dist)):
-        if pairs:
-            out[k] = combine(pos[k], pairs, dist, tol)
+    pr = shape_pairs(pos, tris, dist)
+    if pr is None:
+        return out
+    p = pos[pr.rows]
+    ins = pr.valid & (pr.o >= -tol)
+    dmin_in = np.min(np.where(ins, pr.d, np.inf), axis=1)
+    norin = dmin_in <= dist
+    sel = distinct_normals(p, pr, pr.valid & (ins | ~norin[:, None]), norin, tol)
+    out[pr.rows[norin]] = inside_normals(p[norin], sel.take(norin), dmin_in[norin], tol)
+    out[pr.rows[~norin]] = corner_normals(p[~norin], sel.take(~norin), tol)
     return out
 
 
