@@ -41,12 +41,25 @@ TOL_DP = 1e-4
 
 @dataclass
 class ShapePairs:
-    """The kept (particle, shape) pairs of the module doc, padded to K per particle: the M
-    particles with at least one pair, their pairs in the order of the shapes.
+    """The kept (particle, shape) pairs of the module doc, P of them grouped by particle
+    (the shapes in their order within a particle): particle (P,) int64 row in ``pos``,
+    u (P, 3) unit normal of the shape, d (P,) m depth behind it, cq (P, 3) m c - q,
+    o (P,) m (e for q inside the shape, -e outside); rows, start, count (M,) int64: the M
+    particles with pairs, where their pairs start and how many."""
+    particle: np.ndarray
+    u: np.ndarray
+    d: np.ndarray
+    cq: np.ndarray
+    o: np.ndarray
+    rows: np.ndarray
+    start: np.ndarray
+    count: np.ndarray
 
-    rows (M,) int64: row of the particle in ``pos``; valid (M, K) bool: a pair in this
-    column; u (M, K, 3): unit normal of the shape; d (M, K) m: depth behind the shape;
-    cq (M, K, 3) m: c - q; o (M, K) m: e for q inside the shape, -e outside."""
+
+@dataclass
+class PaddedPairs:
+    """The pairs of M particles in K columns (K the most pairs of one): rows (M,) int64 in
+    ``pos``, valid (M, K) bool, u (M, K, 3), d (M, K) m, cq (M, K, 3) m, o (M, K) m."""
     rows: np.ndarray
     valid: np.ndarray
     u: np.ndarray
@@ -81,17 +94,24 @@ def shape_pairs(pos: np.ndarray, tris: np.ndarray, dist: float) -> ShapePairs | 
     order = np.argsort(particle, kind="stable")
     particle = particle[order]
     rows, start, count = np.unique(particle, return_index=True, return_counts=True)
-    group = np.repeat(np.arange(len(rows)), count)
-    col = np.arange(len(particle)) - start[group]
-    m, k = len(rows), int(count.max())
+    return ShapePairs(particle, u[order], d[order], cq[order], o[order], rows, start, count)
+
+
+def padded(pr: ShapePairs, groups: np.ndarray) -> PaddedPairs:
+    """The pairs of the particles ``pr.rows[groups]`` in columns."""
+    start, count = pr.start[groups], pr.count[groups]
+    group = np.repeat(np.arange(len(start)), count)
+    col = np.arange(len(group)) - np.repeat(np.cumsum(count) - count, count)
+    pair = start[group] + col
+    m, k = len(start), int(count.max())
     valid = np.zeros((m, k), bool)
     valid[group, col] = True
-    padded = []
-    for a in (u, d, cq, o):
-        out = np.zeros((m, k) + a.shape[1:])
-        out[group, col] = a[order]
-        padded.append(out)
-    return ShapePairs(rows, valid, *padded)
+    out = []
+    for a in (pr.u, pr.d, pr.cq, pr.o):
+        arr = np.zeros((m, k) + a.shape[1:])
+        arr[group, col] = a[pair]
+        out.append(arr)
+    return PaddedPairs(pr.rows[groups], valid, *out)
 
 
 def near_box(columns: np.ndarray, tri: np.ndarray, margin: float) -> np.ndarray:
@@ -145,7 +165,7 @@ class DistinctNormals:
                                self.used[index])
 
 
-def distinct_normals(p: np.ndarray, pr: ShapePairs, use: np.ndarray, norin: np.ndarray,
+def distinct_normals(p: np.ndarray, pr: PaddedPairs, use: np.ndarray, norin: np.ndarray,
                      tol: float) -> DistinctNormals:
     """The pairs ``use`` (M, K) of each particle ``p`` (M, 3) m, one per distinct u (within
     ``tol``): the first of them where ``norin``, else the one whose corner is nearest."""
@@ -213,9 +233,17 @@ def geometry_normals(pos: np.ndarray, tris: np.ndarray, dist: float, dp: float) 
     """(N, 3) float64 normals [m] of the particles ``pos`` from the shapes ``tris``."""
     tol = dp * TOL_DP
     out = np.zeros_like(pos)
-    pr = shape_pairs(pos, tris, dist)
-    if pr is None:
+    pairs = shape_pairs(pos, tris, dist)
+    if pairs is None:
         return out
+    # one pair (most particles): inside, q - p (its d <= D is the smallest); else c - p
+    one = pairs.count == 1
+    k, rows = pairs.start[one], pairs.rows[one]
+    proj = pos[rows] + pairs.u[k] * pairs.d[k, None]
+    out[rows] = np.where((pairs.o[k] >= -tol)[:, None], proj, proj + pairs.cq[k]) - pos[rows]
+    if one.all():
+        return out
+    pr = padded(pairs, ~one)
     p = pos[pr.rows]
     ins = pr.valid & (pr.o >= -tol)
     dmin_in = np.min(np.where(ins, pr.d, np.inf), axis=1)
