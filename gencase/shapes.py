@@ -548,9 +548,28 @@ def _slab_segments(Ts, lo, hi, m, t, grid, delta):
         ez, ey = e[tri, 2], e[tri, 1]
         P = (b0[tri] + np.stack([local // (ey * ez), (local // ez) % ey, local % ez], 1)
              ).astype(np.float64)
+        near = _near_line(P, T, tri, t)
+        P, tri = P[near], tri[near]
         d = point_triangle_distance(grid.origin + P * grid.dp, grid.origin + T[tri] * grid.dp)
         k = P[d <= t * grid.dp].astype(np.int64) - lo
         m[k[:, 0], k[:, 1], k[:, 2]] = True
+
+
+def _near_line(P, T, tri, t):
+    """Which nodes P (n,3, index units) are within t (+ a margin far above rounding) of the
+    line through the two farthest vertices of their degenerate triangle T[tri]: a node
+    within t of the segment is, so only these need the exact test."""
+    pairs = np.array([[0, 1], [1, 2], [2, 0]])
+    ends = T[:, pairs]                                            # (k, 3 pairs, 2, 3)
+    span = ends[:, :, 1] - ends[:, :, 0]
+    far = np.argmax(_rowdot(span, span), axis=1)
+    a = ends[np.arange(len(T)), far, 0][tri]
+    ab = span[np.arange(len(T)), far][tri]
+    ap = P - a
+    ab2 = _rowdot(ab, ab)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        along = np.where(ab2 > 0, _rowdot(ap, ab) ** 2 / ab2, 0.0)
+    return _rowdot(ap, ap) - along <= (t + 1e-3) ** 2
 
 
 def point_triangle_distance(P, tri):
