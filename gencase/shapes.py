@@ -445,7 +445,10 @@ def _slab_triangles(Ts, lo, hi, m, t, grid, delta):
     Ts, nrm, nn = Ts[nn > 0], nrm[nn > 0], nn[nn > 0]
     if len(Ts) == 0:
         return
-    r = max(t, delta) + 1
+    # a marked node is within t of the plane and its projection within delta of the
+    # triangle: within hypot(t, delta) of the triangle's box (the margin is far above the
+    # rounding of index against world coordinates)
+    r = math.hypot(t, delta) + 0.1
     tlo = np.maximum(np.floor(Ts.min(1) - r).astype(np.int64), lo)
     thi = np.minimum(np.ceil(Ts.max(1) + r).astype(np.int64), hi)
     ok = np.all(thi >= tlo, axis=1)
@@ -507,11 +510,10 @@ def _slab_batch(Ts, un, c, ab, tlo, thi, na, nb, lo, m, t, grid, delta):
     nw = np.cross(Tw[:, 1] - Tw[:, 0], Tw[:, 2] - Tw[:, 0])
     nw = nw / np.sqrt(_rowdot(nw, nw))[:, None]
     Pw = grid.origin + P * grid.dp
-    W = Tw[ptri]
     npt = nw[ptri]
-    sd = _rowdot(Pw - W[:, 0], npt)
+    sd = _rowdot(Pw - Tw[ptri, 0], npt)
     near = np.abs(sd) <= t * grid.dp           # the in-plane test only for the slab's nodes
-    P, Pw, W, npt, sd = P[near], Pw[near], W[near], npt[near], sd[near]
+    P, Pw, W, npt, sd = P[near], Pw[near], Tw[ptri[near]], npt[near], sd[near]
     ed = point_triangle_distance(Pw - sd[:, None] * npt, W)
     # in the plane the bound is strict: a node exactly delta off an edge (a tie of the
     # lattice geometry, e.g. 0.6 dp from a 3-4-5 edge) is out, whatever the rounding of ed
@@ -528,7 +530,7 @@ def _slab_segments(Ts, lo, hi, m, t, grid, delta):
     once in batches of about CANDIDATES_PER_BATCH nodes."""
     if len(Ts) == 0:
         return
-    r = max(t, delta) + 1
+    r = t + 0.1                   # a marked node is within t of the segment's box
     tlo = np.maximum(np.floor(Ts.min(1) - r).astype(np.int64), lo)
     thi = np.minimum(np.ceil(Ts.max(1) + r).astype(np.int64), hi)
     keep = np.all(thi >= tlo, axis=1)
