@@ -19,7 +19,8 @@ velocity are those of t^n after the update (the rigid-body motion is applied aft
 ``physics/floating.py``, as DualSPHysics's ComputeSymplecticPre/Corr and ComputeVerletVarsFluid).
 Fluid exclusions (flagged in ``excl``, removed at the next division): density outside
 [RhopOutMin, RhopOutMax] (reason 2), a displacement component > 0.9 cell size in one update
-(reason 3).  Non-finite values and |v| > 100 c0 are failures (``ictl[I_FAIL]``).
+(reason 3).  Non-finite values are failures (``ictl[I_FAIL]``).  No speed is a failure: as in
+DualSPHysics, a particle flung out fast moves more than 0.9 cell in an update and is excluded.
 Units: SI (m, s, kg/m^3, m/s, m/s^2).
 """
 
@@ -70,9 +71,6 @@ def _check_fluid(c: Consts, ictl: wp.array(dtype=wp.int32), tctl: wp.array(dtype
         return
     if not wp.isfinite(rnew):
         _fail(ictl, tctl, i, idp, 3, rnew, pnew)
-        return
-    if wp.length(vnew) > c.vel_limit:
-        _fail(ictl, tctl, i, idp, 4, wp.length(vnew), pnew)
         return
     if c.rhop_check != 0:
         if rnew < c.rhopmin or rnew > c.rhopmax:

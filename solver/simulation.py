@@ -246,7 +246,6 @@ class Simulation:
         smag, blin = sps_constants(self.dp, self.dim)
         c.sps_smag, c.sps_blin = smag, blin
         c.dt_all = int(prm["DtAllParticles"])
-        c.vel_limit = 100.0 * self.cs0
         self.consts = c
 
     def _allocate(self, capacity: int):

@@ -70,7 +70,7 @@ FMAX_SLOTS = 64
 FMAX_SIZE = 4 * FMAX_SLOTS
 # failure codes (ictl[I_FAIL_WHAT])
 FAIL_NAMES = {1: "position is not finite", 2: "velocity is not finite",
-              3: "density is not finite", 4: "velocity out of range (> 100 c0)",
+              3: "density is not finite",
               5: "a boundary or floating particle left the domain", 6: "particle capacity exceeded",
               7: "acceleration is not finite", 8: "time step is not finite"}
 FAIL_CAPACITY = 6
@@ -117,7 +117,6 @@ class Consts:
     sps_smag: float
     sps_blin: float
     dt_all: int
-    vel_limit: float
 
 
 @dataclass

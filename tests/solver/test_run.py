@@ -115,15 +115,29 @@ def test_restart_and_stable_runs_are_bitwise_identical(tmp_path, extra):
     assert not np.array_equal(pa[0][0]["pos"], pa[-1][0]["pos"])
 
 
+def test_flung_particle_is_excluded_not_a_failure(tmp_path):
+    """A free particle at 1e4 m/s (over 100 c0) moves more than 0.9 cell in its first update:
+    excluded for its movement, as DualSPHysics excludes it (PHYSICS.md section 6), and the run
+    goes on."""
+    case = exclusion_case()
+    case.particles["vel"][0] = (1e4, 0.0, 0.0)
+    assert 1e4 > 100 * float(case.constants["cs0"])
+    rc = cb.run_cli(case, tmp_path, "--tmax", "0.02", "--tout", "0.01")
+    assert rc == 0
+    excl = [read_excluded(p) for p in list_parts(tmp_path)]
+    reasons = dict(zip(np.concatenate([e["idp"] for e in excl]).tolist(),
+                       np.concatenate([e["reason"] for e in excl]).tolist()))
+    assert reasons.get(0) == 3
+    assert json.load(open(tmp_path / "Run.json"))["excluded"]["movement"] == 1
+
+
 def test_failure_reports_particle_and_keeps_parts(tmp_path, capsys):
-    case = small_dambreak()
-    fl = np.flatnonzero(case.particles["type"] == 3)
-    case.particles["vel"][fl[10]] = (1e5, 0.0, 0.0)       # absurd velocity: out of range
+    case = exclusion_case()
+    case.particles["vel"][0] = (np.inf, 0.0, 0.0)      # a free particle: no neighbour sees it
     rc = cb.run_cli(case, tmp_path, "--tmax", "0.05", "--tout", "0.01")
     assert rc == 1
     err = capsys.readouterr().err
-    idp = int(case.particles["idp"][fl[10]])
-    assert f"idp={idp}" in err and "velocity" in err and "t=" in err and "step" in err
+    assert "idp=0 " in err and "position is not finite" in err and "t=" in err and "step" in err
     parts = list_parts(tmp_path)
     read_part(parts[-1])
     assert "Failure" in open(tmp_path / "Run.out").read()
