@@ -22,7 +22,7 @@
 #   paper4   the same at dp 4 mm (Table 1's coarsest), resumable over later calls
 #            (PAPER4_TMAX: the simulated time to reach in this call, default 5 s)
 #   paper2   dp 2 mm: gencase and 0.05 s of sphsolver, the wall time of 5 s estimated
-#   flume    the wave checks' 2-D piston flume (cases/piston_flume_checks, 26 s of waves) at
+#   flume    the wave checks' 2-D piston flume (cases/piston_flume_checks, 27 s of waves) at
 #            dp 0.02 and 0.01 m, first- and second-order generation, the four runs at once
 #            (small 2-D cases leave the card mostly idle), and wave_checks.py on each; a run
 #            the limit stops keeps its Run.out and gauge files
@@ -70,7 +70,7 @@ if [ "$DEVICE" = cuda ]; then
     DSPH_ARGS=(--sizes "${DSPH_SIZES:-01M,04M,13M}" --mode gpu --tmax 0.1)
     BENCH_ARGS=(--sizes 1M,4M,13M --device cuda --steps 200 --warmup 20 --kernels
                 --kernel-steps 10 --check --check-reference "$PWD/.bench_cache/check_4K_100.npz")
-    INOUT_DP=0.008; INOUT_ARGS=(--device cuda --steps 500 --warmup 50)
+    INOUT_DP=0.008; INOUT_ARGS=(--device cuda --steps 500 --warmup 50 --kernels --kernel-steps 10)
     INOUT_CHECK=(--device cuda --check-dp 0.02 --check-steps 100
                  --check-reference "$PWD/.bench_cache/check_paper_dp0.02_100.npz")
     MEASURE_ARGS=(--n-particles 3000000 --parts 100 --device cuda)
@@ -79,7 +79,7 @@ if [ "$DEVICE" = cuda ]; then
     DSPHPAPER8_ARGS=(--dp 0.008 --tmax 5 --tout 0.05 --mode gpu)
     PAPER4_ARGS=(--dp 0.004 --tmax "${PAPER4_TMAX:-5}" --tout 0.05 --device cuda)
     PAPER2=(0.002 0.05 0.025 cuda)
-    FLUME_RUNS=(0.02:1 0.02:2 0.01:1 0.01:2); FLUME_TMAX=26; FLUME_PERIODS=10
+    FLUME_RUNS=(0.02:1 0.02:2 0.01:1 0.01:2); FLUME_TMAX=27; FLUME_PERIODS=10
     FLUME_PAIRS=(L2:5.653:6.359 L3:8.479:9.186 L4:11.306:12.012)
     RANKS_ARGS=(--numpy --sizes 1M,4M --ranks 1,2 --device cuda:0 --steps 100 --warmup 10)
     : "${CARD_LIMIT:=60}" "${DSPH_LIMIT:=420}" "${BENCH_LIMIT:=420}" "${MEASURE_LIMIT:=180}"
@@ -90,7 +90,7 @@ else
     BENCH_ARGS=(--sizes 100K --device cpu --steps 1 --warmup 1 --kernels --kernel-steps 1
                 --check --check-size 1K --check-steps 2
                 --check-reference "$WORK/bench_cache/check_1K_2.npz")
-    INOUT_DP=0.02; INOUT_ARGS=(--device cpu --steps 2 --warmup 1)
+    INOUT_DP=0.02; INOUT_ARGS=(--device cpu --steps 2 --warmup 1 --kernels --kernel-steps 1)
     INOUT_CHECK=(--device cpu --check-dp 0.02 --check-steps 2
                  --check-reference "$WORK/bench_cache/check_paper_dp0.02_2.npz")
     MEASURE_ARGS=(--n-particles 20000 --parts 2 --profiles 2 --points 11 --device cpu)
@@ -154,10 +154,14 @@ stage_inout() {
         "${INOUT_ARGS[@]}" --json > "$dir/same_case_without_inout.json" &&
     "$PYTHON" - "$dir/paper_case.json" "$dir/same_case_without_inout.json" <<'EOF' | tee "$dir/inout_cost.txt"
 import json, sys
+sys.path.insert(0, "bench")
+from solver_bench import print_kernel_table
 paper, plain = (json.load(open(p))[0] for p in sys.argv[1:3])
 for r in (paper, plain):
     print(f"{r['card']}: {r['case']}: {r['particles']} particles, {r['steps']} steps, "
           f"{r['ns_per_particle_step']:.2f} ns/particle-step, CUDA graph {r['cuda_graph']}")
+    if r.get("phases"):    # where the inlet/outlet's time goes
+        print_kernel_table(r)
 print(f"inlet/outlet case / the same case without its zones: "
       f"{paper['ns_per_particle_step'] / plain['ns_per_particle_step']:.2f}x (target <= 2x)")
 EOF

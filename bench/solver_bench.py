@@ -355,6 +355,7 @@ def device_check(case, steps, device, reference=None):
               flush=True)
     t0 = time.perf_counter()
     a, ta, sa = cpu_reference(case, steps, reference)
+    t_cpu = time.perf_counter() - t0
     b, tb, sb = run_small(case, str(dev), steps)
     dp = float(case.constants["dp"])
     n_cpu, n_dev = len(a["idp"]), len(b["idp"])
@@ -376,7 +377,9 @@ def device_check(case, steps, device, reference=None):
           f"{res['only_cpu']}, only on the device {res['only_dev']}), {steps} steps: max |dpos| "
           f"{res['pos_dp']:.2e} dp, max |dv|/max|v| {res['vel_rel']:.2e}, max |drho|/rho0 "
           f"{res['rho_rel']:.2e}, |dt|/t {res['t_rel']:.2e}  {'PASS' if ok else 'FAIL'} "
-          f"({time.perf_counter() - t0:.0f} s)", flush=True)
+          f"({t_cpu:.0f} s the CPU reference, "
+          f"{time.perf_counter() - t0 - t_cpu:.0f} s the device with its kernels' compilation)",
+          flush=True)
     return res
 
 

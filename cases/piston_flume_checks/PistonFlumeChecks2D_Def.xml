@@ -137,7 +137,7 @@
             <parameter key="DtIni" value="0" />
             <parameter key="DtMin" value="0" />
             <parameter key="DtAllParticles" value="0" />
-            <parameter key="TimeMax" value="26" />
+            <parameter key="TimeMax" value="27" />
             <parameter key="TimeOut" value="1" />
             <parameter key="RhopOutMin" value="700" />
             <parameter key="RhopOutMax" value="1300" />
