@@ -108,19 +108,68 @@ def list_buffer_kernel(ictl: wp.array(dtype=wp.int32), nstep: wp.array(dtype=wp.
             index[wp.atomic_add(count, 0, 1)] = i
 
 
+# the buffer particles are split into this many runs, one thread per (point, run): a point
+# scans about count/REACH_RUNS particles instead of all of them (the scan is latency-bound:
+# one thread per point over ~10^4 particles took milliseconds per step on a GPU)
+REACH_RUNS = wp.constant(128)
+
+
+@wp.kernel
+def refill_reach_kernel(ictl: wp.array(dtype=wp.int32), nstep: wp.array(dtype=wp.int32),
+                        rate: int, plane_pts: wp.array(dtype=wp.vec3d),
+                        point_zone: wp.array(dtype=wp.int32),
+                        direction: wp.array(dtype=wp.vec3d),
+                        zsurf: wp.array(dtype=wp.float64), columns: ZsurfColumns,
+                        dp: wp.float64,
+                        count: wp.array(dtype=wp.int32), index: wp.array(dtype=wp.int32),
+                        pos: wp.array(dtype=wp.vec3d), zone: wp.array(dtype=wp.int32),
+                        found: wp.array(dtype=wp.int32), reach: wp.array(dtype=wp.float32)):
+    """One thread per (point of the advanced zones, run of the buffer list): over the run's
+    buffer particles of the point's zone, found[k] = 1 and reach[k] = max(reach[k],
+    d_j + sqrt(dp^2 - l_j^2)) for those laterally closer than dp (module docstring; a max
+    is exact in any order)."""
+    k, r = wp.tid()
+    if ictl[I_HALT] != 0 or not refilling_step(nstep, rate):
+        return
+    z = point_zone[k]
+    pp = plane_pts[k]
+    if not below_zsurf(columns, z, pp, zsurf[z]):
+        return
+    nd = direction[z]
+    dp32 = wp.float32(dp)
+    dp2 = dp32 * dp32
+    n = count[0]
+    run = (n + REACH_RUNS - 1) // REACH_RUNS
+    best = wp.float32(-wp.inf)
+    hit = int(0)
+    for m in range(r * run, wp.min(n, (r + 1) * run)):
+        j = index[m]
+        if zone[j] == z:
+            hit = 1
+            b = pos[j]
+            dj = -wp.dot(b - pp, nd)
+            gap = wp.vec3(pp - (b + nd * dj))
+            dist2 = gap[0] * gap[0] + gap[1] * gap[1] + gap[2] * gap[2]
+            if dist2 < dp2:
+                best = wp.max(best, wp.float32(dj) + wp.sqrt(dp2 - dist2))
+    if hit == 1:
+        found[k] = 1
+    if best > wp.float32(-wp.inf):
+        wp.atomic_max(reach, k, best)
+
+
 @wp.kernel
 def refill_depth_kernel(ictl: wp.array(dtype=wp.int32), nstep: wp.array(dtype=wp.int32),
                         rate: int, plane_pts: wp.array(dtype=wp.vec3d),
                         point_zone: wp.array(dtype=wp.int32),
                         direction: wp.array(dtype=wp.vec3d), width: wp.array(dtype=wp.float64),
                         zsurf: wp.array(dtype=wp.float64), columns: ZsurfColumns,
-                        dp: wp.float64,
-                        count: wp.array(dtype=wp.int32), index: wp.array(dtype=wp.int32),
-                        pos: wp.array(dtype=wp.vec3d), zone: wp.array(dtype=wp.int32),
+                        dp: wp.float64, found: wp.array(dtype=wp.int32),
+                        reach: wp.array(dtype=wp.float32),
                         flag: wp.array(dtype=wp.int32), new_pos: wp.array(dtype=wp.vec3d)):
     """One thread per point of the advanced zones: flag 1 and the new position when a
-    particle is created there on this step (module docstring), else flag 0; the zsurf of
-    the point: its zone's, or its column's (``columns``)."""
+    particle is created there on this step (module docstring; d_max from
+    :func:`refill_reach_kernel`), else flag 0."""
     k = wp.tid()
     if ictl[I_HALT] != 0:
         return
@@ -131,29 +180,14 @@ def refill_depth_kernel(ictl: wp.array(dtype=wp.int32), nstep: wp.array(dtype=wp
     pp = plane_pts[k]
     if not below_zsurf(columns, z, pp, zsurf[z]):
         return
-    nd = direction[z]
-    dp32 = wp.float32(dp)
-    dp2 = dp32 * dp32
-    found = int(0)
-    best = wp.float32(-wp.inf)
-    for m in range(count[0]):
-        j = index[m]
-        if zone[j] == z:
-            found = 1
-            b = pos[j]
-            dj = -wp.dot(b - pp, nd)
-            gap = wp.vec3(pp - (b + nd * dj))
-            dist2 = gap[0] * gap[0] + gap[1] * gap[1] + gap[2] * gap[2]
-            if dist2 < dp2:
-                best = wp.max(best, wp.float32(dj) + wp.sqrt(dp2 - dist2))
     dmax = dp
-    if found == 1:
-        dmax = wp.float64(dp32)
-        if best > wp.float32(-wp.inf):
-            dmax = wp.float64(best)
+    if found[k] == 1:
+        dmax = wp.float64(wp.float32(dp))
+        if reach[k] > wp.float32(-wp.inf):
+            dmax = wp.float64(reach[k])
     if dmax < wp.float64(wp.float32(width[z])):
         flag[k] = 1
-        new_pos[k] = pp - nd * dmax
+        new_pos[k] = pp - direction[z] * dmax
 
 
 @wp.kernel
@@ -229,6 +263,7 @@ class AdvancedRefill:
         z = lambda dt, n: wp.zeros(n, dtype=dt, device=device)
         self.flag, self.offset = z(wp.int32, self.npoints), z(wp.int32, self.npoints)
         self.new_pos = z(wp.vec3d, self.npoints)
+        self.found, self.reach = z(wp.int32, self.npoints), z(wp.float32, self.npoints)
         self.count = z(wp.int32, 1)
         self.created = z(wp.int32, len(zones))
         self.index = None
@@ -248,11 +283,17 @@ class AdvancedRefill:
         wp.launch(list_buffer_kernel, dim=cap,
                   inputs=[ictl, nstep, self.rate, A["zone"], io.w_refill, self.count,
                           self.index], device=dev)
+        self.found.zero_()
+        self.reach.fill_(-np.inf)
+        wp.launch(refill_reach_kernel, dim=(self.npoints, REACH_RUNS),
+                  inputs=[ictl, nstep, self.rate, self.plane_pts, self.point_zone, io.w_dir,
+                          io.zsurf64, io.gauges.columns, wp.float64(self.dp),
+                          self.count, self.index, A["pos"], A["zone"], self.found,
+                          self.reach], device=dev)
         wp.launch(refill_depth_kernel, dim=self.npoints,
                   inputs=[ictl, nstep, self.rate, self.plane_pts, self.point_zone, io.w_dir,
                           io.w_width, io.zsurf64, io.gauges.columns, wp.float64(self.dp),
-                          self.count, self.index,
-                          A["pos"], A["zone"], self.flag, self.new_pos], device=dev)
+                          self.found, self.reach, self.flag, self.new_pos], device=dev)
         wp.utils.array_scan(self.flag, self.offset, inclusive=False,
                             temp_storage=self.scan_storage)
         wp.launch(refill_create_kernel, dim=self.npoints,
@@ -266,5 +307,5 @@ class AdvancedRefill:
 
 
 __all__ = ["AdvancedRefill", "advanced_refill_points", "count_step_kernel", "scan_storage",
-           "list_buffer_kernel", "refill_depth_kernel", "refill_create_kernel",
-           "refill_commit_kernel"]
+           "list_buffer_kernel", "refill_reach_kernel", "refill_depth_kernel",
+           "refill_create_kernel", "refill_commit_kernel"]
