@@ -25,7 +25,8 @@
 #   flume    the wave checks' 2-D piston flume (cases/piston_flume_checks, 27 s of waves) at
 #            dp 0.02 and 0.01 m, first- and second-order generation, the four runs at once
 #            (small 2-D cases leave the card mostly idle), and wave_checks.py on each; a run
-#            the limit stops keeps its Run.out and gauge files
+#            the limit stops keeps its Run.out and gauge files, and the next call continues
+#            it (FLUME_RUN_LIST: the runs DP:ORDER, FLUME_TMAX: the time to reach)
 #   ranks    two MPI ranks on one GPU against one (needs .whl/mpi, bench/README.md)
 #   all      card dsph bench inout measure mdbc dsphpaper8 paper8 flume paper4 paper2
 #
@@ -79,7 +80,8 @@ if [ "$DEVICE" = cuda ]; then
     DSPHPAPER8_ARGS=(--dp 0.008 --tmax 5 --tout 0.05 --mode gpu)
     PAPER4_ARGS=(--dp 0.004 --tmax "${PAPER4_TMAX:-5}" --tout 0.05 --device cuda)
     PAPER2=(0.002 0.05 0.025 cuda)
-    FLUME_RUNS=(0.02:1 0.02:2 0.01:1 0.01:2); FLUME_TMAX=27; FLUME_PERIODS=10
+    read -r -a FLUME_RUNS <<< "${FLUME_RUN_LIST:-0.02:1 0.02:2 0.01:1 0.01:2}"
+    FLUME_TMAX=${FLUME_TMAX:-27}; FLUME_PERIODS=10
     FLUME_PAIRS=(L2:5.653:6.359 L3:8.479:9.186 L4:11.306:12.012)
     RANKS_ARGS=(--numpy --sizes 1M,4M --ranks 1,2 --device cuda:0 --steps 100 --warmup 10)
     : "${CARD_LIMIT:=60}" "${DSPH_LIMIT:=420}" "${BENCH_LIMIT:=420}" "${MEASURE_LIMIT:=180}"
@@ -99,7 +101,8 @@ else
     DSPHPAPER8_ARGS=(--dp 0.02 --tmax 0.01 --tout 0.005 --mode cpu)
     PAPER4_ARGS=(--dp 0.02 --tmax "${PAPER4_TMAX:-0.02}" --tout 0.005 --device cpu)
     PAPER2=(0.02 0.002 0.001 cpu)
-    FLUME_RUNS=(0.1:1); FLUME_TMAX=10.6; FLUME_PERIODS=2; FLUME_PAIRS=(L2:5.653:6.359)
+    read -r -a FLUME_RUNS <<< "${FLUME_RUN_LIST:-0.1:1}"
+    FLUME_TMAX=${FLUME_TMAX:-10.6}; FLUME_PERIODS=2; FLUME_PAIRS=(L2:5.653:6.359)
     RANKS_ARGS=(--numpy --sizes 2K --ranks 1,2 --device cpu --steps 2 --warmup 1)
     : "${CARD_LIMIT:=120}" "${DSPH_LIMIT:=120}" "${BENCH_LIMIT:=400}" "${MEASURE_LIMIT:=300}"
     : "${INOUT_LIMIT:=300}" "${FLUME_LIMIT:=400}" "${DSPHPAPER8_LIMIT:=120}" "${MDBC_LIMIT:=300}"
@@ -234,17 +237,27 @@ stage_flume() {    # the runs DP:ORDER at once; each keeps its files when the li
     return $rc
 }
 
-flume_run() {     # flume_run DP ORDER: one run of stage_flume
-    local dp=$1 order=$2 xml=cases/piston_flume_checks/PistonFlumeChecks2D_Def.xml rc
+flume_run() {     # flume_run DP ORDER: one run of stage_flume, resumed when one was left
+    local dp=$1 order=$2 xml=cases/piston_flume_checks/PistonFlumeChecks2D_Def.xml rc last
     local dir="$WORK/flume_${dp}_o${order}" res="$RESULTS/flume/dp${dp}_order${order}"
     # at the stage's limit sphsolver gets SIGTERM and writes a last part; this shell waits
     # for it and still copies its files
     trap 'true' TERM
-    rm -rf "$dir" "$res" && mkdir -p "$dir" "$res" &&
-    sed "s|<waveorder value=\"1\" />|<waveorder value=\"$order\" />|" "$xml" \
-        > "$dir/PistonFlumeChecks2D_Def.xml" &&
-    gencase "$dir/PistonFlumeChecks2D_Def.xml" "$dir/out" --dp "$dp" --quiet || return 1
-    sphsolver "$dir/out" --device "$DEVICE" --tmax "$FLUME_TMAX" --quiet
+    if [ -f "$dir/checked" ]; then
+        echo "flume dp $dp order $order: run and checked by an earlier call"
+        return 0
+    fi
+    last=$(ls "$dir"/out/data/Part_*.h5 2>/dev/null | tail -n 1)
+    if [ -n "$last" ]; then
+        mkdir -p "$res"
+        sphsolver "$dir/out" --device "$DEVICE" --tmax "$FLUME_TMAX" --quiet --restart "$last"
+    else
+        rm -rf "$dir" "$res" && mkdir -p "$dir" "$res" &&
+        sed "s|<waveorder value=\"1\" />|<waveorder value=\"$order\" />|" "$xml" \
+            > "$dir/PistonFlumeChecks2D_Def.xml" &&
+        gencase "$dir/PistonFlumeChecks2D_Def.xml" "$dir/out" --dp "$dp" --quiet || return 1
+        sphsolver "$dir/out" --device "$DEVICE" --tmax "$FLUME_TMAX" --quiet
+    fi
     rc=$?
     cp "$dir"/out/Run.out "$dir"/out/Run.json "$dir"/out/*.csv "$res/" 2>/dev/null
     [ "$rc" -eq 0 ] &&
@@ -252,8 +265,13 @@ flume_run() {     # flume_run DP ORDER: one run of stage_flume
         --period 1.5 --depth 0.5 --ramp 1 --periods "$FLUME_PERIODS" \
         --pairs "${FLUME_PAIRS[@]}" | tee "$res/checks.txt"
     [ "${PIPESTATUS[0]}" -eq 0 ] && [ "$rc" -eq 0 ] || rc=1
-    rm -rf "$dir/out/data"
-    [ "$rc" -eq 0 ] || echo "flume dp $dp order $order: sphsolver or wave_checks failed"
+    if [ "$rc" -eq 0 ]; then
+        rm -rf "$dir/out/data" && touch "$dir/checked"
+    else
+        # the parts stay: the next call continues the run (a longer FLUME_TMAX, or after
+        # the stage's limit)
+        echo "flume dp $dp order $order: sphsolver or wave_checks failed"
+    fi
     return $rc
 }
 

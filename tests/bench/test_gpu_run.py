@@ -193,9 +193,13 @@ def test_inout_compares_the_paper_case_with_itself_without_zones(gpu_run):
     assert ratio == pytest.approx(float(ns_paper) / float(ns_plain), rel=0.01)
 
 
-def test_flume_runs_the_wave_checks(gpu_run):
+def test_flume_runs_the_wave_checks_resuming_a_run_left_by_an_earlier_call(gpu_run):
+    proc, base = gpu_run("flume", FLUME_TMAX="5")      # too short for the checks' window
+    assert "flume rc=1 cpu" in summary(base)[-1]
+    assert "Steps:" in read_result(base, "flume/dp0.1_order1/Run.out")
     proc, base = gpu_run("flume")
     check_ok(proc, base, "flume")
+    assert "Restart from" in read_result(base, "flume/dp0.1_order1/Run.out")
     checks = read_result(base, "flume/dp0.1_order1/checks.txt")
     assert re.search(r"L2 \(x = 5\.653 m\): H mean 0\.\d+ m", checks), checks
     assert "reflection" in checks and "Stokes-2 bound amplitude" in checks
