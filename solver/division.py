@@ -6,10 +6,15 @@ Per division, all on the device and capturable in a CUDA graph:
    wrapped across periodic limits; a fluid particle flagged in ``excl`` or outside the domain
    is appended to the exclusion log (atomic append; the log is drained by the host between
    batches) and gets the sentinel key; a bound or floating particle outside the domain is a failure.
-   Key = cell (int32), or with ``stable`` (cell << 32 | idp) (int64) so that the order inside
+   Key = 2 cell + f (int32; f = 1 for the particles that interact as fluid: floating, fluid,
+   buffer), or with ``stable`` ((2 cell + f) << 32 | idp) (int64) so that the order inside
    a cell does not depend on the previous order (bitwise identical restarts).
 2. ``wp.utils.radix_sort_pairs`` (stable) over the whole capacity.
-3. ``_ranges``: cell_start/cell_end; the first sentinel entry gives the new count n.
+3. ``_ranges``: cell_start/cell_end, and bound_end: a cell's boundary particles (types 0, 1)
+   come first, [cell_start, bound_end), then the others, [bound_end, cell_end), so that a
+   boundary particle, which needs only its fluid neighbours, reads only those (DualSPHysics
+   keeps them apart in the same way, ``JCellDivGpu``); the first sentinel entry gives the new
+   count n.
 4. gather of each array through the permutation into a scratch buffer and copy back.
 """
 
@@ -96,6 +101,33 @@ def _classify(c: Consts, grid: CellGrid, i: int, ictl: wp.array(dtype=wp.int32),
     return cell_linear(grid, cc[0], cc[1], cc[2])
 
 
+@wp.func
+def _block_key(cell: int, ptype: wp.uint8) -> int:
+    """2 cell + 1 for a particle that interacts as fluid, 2 cell for a boundary one."""
+    if int(ptype) >= 2:
+        return 2 * cell + 1
+    return 2 * cell
+
+
+@wp.func
+def _set_range(ictl: wp.array(dtype=wp.int32), i: int, k: int, prev: int, nxt: int,
+               sentinel: int, cell_start: wp.array(dtype=wp.int32),
+               cell_end: wp.array(dtype=wp.int32), bound_end: wp.array(dtype=wp.int32)):
+    """The ranges entry i (sorted key k, its neighbours' keys prev/nxt, -1 at the ends)
+    starts or ends."""
+    cell = k >> 1
+    if (prev >> 1) != cell or prev < 0:
+        cell_start[cell] = i
+        if cell == sentinel:
+            ictl[0] = i
+    if (k & 1) == 1 and (prev != k or prev < 0):
+        bound_end[cell] = i
+    if (nxt >> 1) != cell or nxt < 0:
+        cell_end[cell] = i + 1
+        if (k & 1) == 0:
+            bound_end[cell] = i + 1
+
+
 @wp.kernel
 def keys32(c: Consts, grid: CellGrid, ictl: wp.array(dtype=wp.int32),
            tctl: wp.array(dtype=wp.float64), pos: wp.array(dtype=wp.vec3d),
@@ -108,12 +140,13 @@ def keys32(c: Consts, grid: CellGrid, ictl: wp.array(dtype=wp.int32),
         return
     values[i] = i
     if i >= ictl[0]:
-        keys[i] = grid.ncells
+        keys[i] = 2 * grid.ncells
         return
     k = _classify(c, grid, i, ictl, tctl, pos, vel, rho, ptype, idp, excl, log)
     if k < 0:
-        k = grid.ncells
-    keys[i] = k
+        keys[i] = 2 * grid.ncells
+    else:
+        keys[i] = _block_key(k, ptype[i])
 
 
 @wp.kernel
@@ -127,11 +160,11 @@ def keys64(c: Consts, grid: CellGrid, ictl: wp.array(dtype=wp.int32),
     if ictl[1] != 0:
         return
     values[i] = i
-    k = grid.ncells
+    k = 2 * grid.ncells
     if i < ictl[0]:
-        k = _classify(c, grid, i, ictl, tctl, pos, vel, rho, ptype, idp, excl, log)
-        if k < 0:
-            k = grid.ncells
+        cell = _classify(c, grid, i, ictl, tctl, pos, vel, rho, ptype, idp, excl, log)
+        if cell >= 0:
+            k = _block_key(cell, ptype[i])
     keys[i] = wp.int64(k) * wp.int64(4294967296) + wp.int64(idp[i])
 
 
@@ -145,55 +178,45 @@ def set_count(ictl: wp.array(dtype=wp.int32), capacity: int):
 @wp.kernel
 def ranges32(ictl: wp.array(dtype=wp.int32), keys: wp.array(dtype=wp.int32), n: int,
              sentinel: int, cell_start: wp.array(dtype=wp.int32),
-             cell_end: wp.array(dtype=wp.int32)):
+             cell_end: wp.array(dtype=wp.int32), bound_end: wp.array(dtype=wp.int32)):
     i = wp.tid()
     if ictl[1] != 0:
         return
-    k = keys[i]
-    first = i == 0
-    if not first:
-        first = keys[i - 1] != k
-    last = i == n - 1
-    if not last:
-        last = keys[i + 1] != k
-    if first:
-        cell_start[k] = i
-        if k == sentinel:
-            ictl[0] = i
-    if last:
-        cell_end[k] = i + 1
+    prev = int(-1)
+    nxt = int(-1)
+    if i > 0:
+        prev = keys[i - 1]
+    if i < n - 1:
+        nxt = keys[i + 1]
+    _set_range(ictl, i, keys[i], prev, nxt, sentinel, cell_start, cell_end, bound_end)
 
 
 @wp.kernel
 def ranges64(ictl: wp.array(dtype=wp.int32), keys: wp.array(dtype=wp.int64), n: int,
              sentinel: int, cell_start: wp.array(dtype=wp.int32),
-             cell_end: wp.array(dtype=wp.int32)):
+             cell_end: wp.array(dtype=wp.int32), bound_end: wp.array(dtype=wp.int32)):
     i = wp.tid()
     if ictl[1] != 0:
         return
-    k = int(keys[i] >> wp.int64(32))
-    first = i == 0
-    if not first:
-        first = int(keys[i - 1] >> wp.int64(32)) != k
-    last = i == n - 1
-    if not last:
-        last = int(keys[i + 1] >> wp.int64(32)) != k
-    if first:
-        cell_start[k] = i
-        if k == sentinel:
-            ictl[0] = i
-    if last:
-        cell_end[k] = i + 1
+    prev = int(-1)
+    nxt = int(-1)
+    if i > 0:
+        prev = int(keys[i - 1] >> wp.int64(32))
+    if i < n - 1:
+        nxt = int(keys[i + 1] >> wp.int64(32))
+    _set_range(ictl, i, int(keys[i] >> wp.int64(32)), prev, nxt, sentinel, cell_start,
+               cell_end, bound_end)
 
 
 @wp.kernel
 def clear_ranges(ictl: wp.array(dtype=wp.int32), cell_start: wp.array(dtype=wp.int32),
-                 cell_end: wp.array(dtype=wp.int32)):
+                 cell_end: wp.array(dtype=wp.int32), bound_end: wp.array(dtype=wp.int32)):
     i = wp.tid()
     if ictl[1] != 0:
         return
     cell_start[i] = 0
     cell_end[i] = 0
+    bound_end[i] = 0
 
 
 def _gather_kernel(dtype):
@@ -247,8 +270,11 @@ class Divider:
         else:
             self.keys = wp.zeros(2 * capacity, dtype=kdt, device=device)
             self.values = wp.zeros(2 * capacity, dtype=wp.int32, device=device)
+        if 2 * int(ncells) + 1 >= 2 ** 31:
+            raise ValueError(f"{ncells} cells are too many for the int32 keys 2 cell + 1")
         self.cell_start = wp.zeros(ncells + 1, dtype=wp.int32, device=device)
         self.cell_end = wp.zeros(ncells + 1, dtype=wp.int32, device=device)
+        self.bound_end = wp.zeros(ncells + 1, dtype=wp.int32, device=device)
         self.grid = CellGrid()
         self.grid.origin = wp.vec3d(*grid_origin)
         self.grid.inv_cell = wp.vec3d(*grid_inv)
@@ -287,11 +313,12 @@ class Divider:
                                          self.keys, self.values], device=dev)
         wp.utils.radix_sort_pairs(self.keys, self.values, cap)
         wp.launch(clear_ranges, dim=self.grid.ncells + 1,
-                  inputs=[ictl, self.cell_start, self.cell_end], device=dev)
+                  inputs=[ictl, self.cell_start, self.cell_end, self.bound_end], device=dev)
         wp.launch(set_count, dim=1, inputs=[ictl, cap], device=dev)
         rk = ranges64 if self.stable else ranges32
         wp.launch(rk, dim=cap, inputs=[ictl, self.keys, cap, self.grid.ncells,
-                                       self.cell_start, self.cell_end], device=dev)
+                                       self.cell_start, self.cell_end, self.bound_end],
+                  device=dev)
         arrays = [parts.pos, parts.vel, parts.rho, parts.idp, parts.mk, parts.type, parts.excl]
         if parts.zone is not None:
             arrays.append(parts.zone)

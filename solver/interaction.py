@@ -8,8 +8,10 @@ loops over the particles b of the cells within ``grid.reach`` cells (half cells 
 +-2, by default; DualSPHysics ``-cellmode:h``) of every periodic image of its position (one
 image, no loop, when no axis is periodic: compile-time switch); a pair interacts iff
 1e-18 <= r^2 <= (2h)^2.  The arrays are in cell order with x fastest, so the cells of one
-x-row are contiguous: the loop runs over (2 reach + 1)^2 row ranges (9 or 25 in 3D), not over
-cells.  Neighbour data read for every candidate: one packed float4 ``posc`` = (position
+x-row are contiguous: for a fluid a the loop runs over (2 reach + 1)^2 row ranges (9 or 25 in
+3D), not over cells; a boundary a, which interacts with fluid neighbours only, runs over the
+fluid part [bound_end, cell_end) of each cell (division.py keeps a cell's boundary particles
+first), so it reads no boundary neighbour.  Neighbour data read for every candidate: one packed float4 ``posc`` = (position
 relative to its cell corner, float32; +-(cell x + 1), + for fluid types) written by
 ``pack_kernel`` after the division; r_ab = (local_a - local_b) + cell_size (cell_a - cell_b)
 per axis in float32 (as DualSPHysics's PosCell; the local positions are float64 differences
@@ -221,7 +223,8 @@ def make_interaction(cfg: Config, fast_math: bool = False):
                  fmax: wp.array(dtype=wp.int32), mk: wp.array(dtype=wp.uint16),
                  ft_mass: wp.array(dtype=float), bmode: wp.array(dtype=wp.uint8),
                  tangvel: wp.array(dtype=wp.vec3), normal: wp.array(dtype=wp.vec3),
-                 motvel: wp.array(dtype=wp.vec3), nopen: wp.array(dtype=wp.vec4)):
+                 motvel: wp.array(dtype=wp.vec3), nopen: wp.array(dtype=wp.vec4),
+                 bound_end: wp.array(dtype=wp.int32)):
         i = wp.tid()
         if ictl[1] != 0 or i >= ictl[0]:
             return
@@ -295,135 +298,144 @@ def make_interaction(cfg: Config, fast_math: bool = False):
                 for cy in range(lo[1], hi[1] + 1):
                     oy = la[1] + cs * float(cq[1] - cy)
                     # the cells lo[0]..hi[0] of this row are contiguous in the sorted arrays:
-                    # one range [start of the first non-empty cell, end of the last one)
+                    # for a fluid particle one range [start of the first non-empty cell, end
+                    # of the last one); a boundary particle reads the fluid part of each cell,
+                    # [bound_end, cell_end) (division.py)
                     c0 = cell_linear(grid, lo[0], cy, cz)
                     js = int(0)
                     je = int(0)
-                    found = int(0)
-                    for cc in range(c0, c0 + nrow):
-                        ce = grid.cell_end[cc]
-                        if ce > 0:
-                            if found == 0:
-                                js = grid.cell_start[cc]
-                                found = 1
-                            je = ce
-                    for j in range(js, je):
-                        pcb = load4(posc, j)
-                        wb = pcb[3]
-                        b_fluid = wb > 0.0
-                        if (not a_fluid) and (not b_fluid):
-                            continue
-                        dr = wp.vec3(la[0] - pcb[0] + cs * (cqx1 - wp.abs(wb)), oy - pcb[1],
-                                     oz - pcb[2])
-                        rr2 = wp.dot(dr, dr)
-                        if rr2 > c.h4sq or rr2 < 1e-18:
-                            continue
-                        r = wp.sqrt(rr2)
-                        fac = kernel_fac(r, h, KER, DIM)
-                        grad = fac * dr
-                        vrb = load4(velrho, j)
-                        dv = wp.vec3(va[0] - vrb[0], va[1] - vrb[1], va[2] - vrb[2])
-                        rhob = vrb[3]
-                        massb = c.mf
-                        if not b_fluid:
-                            massb = c.mb
-                        dvc = dv
-                        if wp.static(MDBC2):
-                            # mDBC2 (physics/boundary_mdbc.py): viscosity with the wall's
-                            # tangential velocity (continuity with its own: 0 or the motion),
-                            # no mass for a wall particle whose ghost node is out of the fluid
-                            if a_fluid and (not b_fluid):
-                                dv = va - tangvel[j]
-                                if bmode[j] == wp.uint8(2):
-                                    massb = 0.0
-                                if wp.static(NOPEN):
-                                    npt = no_penetration_pair(c.dp, r, dr, normal[j] * 2.0,
-                                                              va - motvel[j])
-                                    npsum += wp.spatial_top(npt)
-                                    npcount += wp.spatial_bottom(npt)
-                        dot_vr = wp.dot(dv, dr)
-                        viscdt = wp.max(viscdt, dot_vr / (rr2 + c.eta2))
-                        b_float = False
-                        if wp.static(FLOAT):
-                            if b_fluid:
-                                if int(ptype[j]) == 2:
-                                    b_float = True
-                                    massb = ft_mass[int(mk[j])]
-                        volb = massb / rhob
-                        csum += volb * wp.dot(dvc, grad)
+                    nseg = nrow
+                    if a_fluid:
+                        nseg = 1
+                        found = int(0)
+                        for cc in range(c0, c0 + nrow):
+                            ce = grid.cell_end[cc]
+                            if ce > 0:
+                                if found == 0:
+                                    js = grid.cell_start[cc]
+                                    found = 1
+                                je = ce
+                    for seg in range(nseg):
                         if not a_fluid:
-                            continue
-                        prb = press[j]
-                        pab = (pra + prb) / (rhoa * rhob)
-                        if wp.static(TENSILE):
-                            tensb = prb / (rhob * rhob)
-                            if prb > 0.0:
-                                tensb = tensb * 0.01
-                            else:
-                                tensb = tensb * (-0.2)
-                            fab = kernel_w(r, h, KER, DIM) / c.wdeltap
-                            fab = fab * fab
-                            pab += fab * fab * (tensa + tensb)
-                        if wp.static(VISCO == 1):
-                            alpha = c.visco
+                            js = bound_end[c0 + seg]
+                            je = grid.cell_end[c0 + seg]
+                        for j in range(js, je):
+                            pcb = load4(posc, j)
+                            wb = pcb[3]
+                            b_fluid = wb > 0.0
+                            dr = wp.vec3(la[0] - pcb[0] + cs * (cqx1 - wp.abs(wb)), oy - pcb[1],
+                                         oz - pcb[2])
+                            rr2 = wp.dot(dr, dr)
+                            if rr2 > c.h4sq or rr2 < 1e-18:
+                                continue
+                            r = wp.sqrt(rr2)
+                            fac = kernel_fac(r, h, KER, DIM)
+                            grad = fac * dr
+                            vrb = load4(velrho, j)
+                            dv = wp.vec3(va[0] - vrb[0], va[1] - vrb[1], va[2] - vrb[2])
+                            rhob = vrb[3]
+                            massb = c.mf
                             if not b_fluid:
-                                alpha = c.visco * c.visco_bf
-                            pab += pi_ab(alpha, c.cs0, h, c.eta2, dot_vr, rr2, rhoa, rhob)
-                        acc -= (massb * pab) * grad
-                        rdotgrad = fac * rr2
-                        if wp.static(VISCO >= 2):
-                            nu = c.visco
-                            if not b_fluid:
-                                nu = c.visco * c.visco_bf
-                            acc += laminar_pair(nu, massb, rdotgrad, rhoa, rhob, rr2, c.eta2, dv)
-                        if wp.static(SPS):
-                            gvel += wp.outer(volb * (-dv), grad)
-                            taub = wp.spatial_vector()
-                            if b_fluid:
-                                taub = tau[j]
-                            acc += massb * tau_dot(taua + taub, grad)
-                        if wp.static(DDT > 0):
-                            use_ddt = True
+                                massb = c.mb
+                            dvc = dv
+                            if wp.static(MDBC2):
+                                # mDBC2 (physics/boundary_mdbc.py): viscosity with the wall's
+                                # tangential velocity (continuity with its own: 0 or the motion),
+                                # no mass for a wall particle whose ghost node is out of the fluid
+                                if a_fluid and (not b_fluid):
+                                    dv = va - tangvel[j]
+                                    if bmode[j] == wp.uint8(2):
+                                        massb = 0.0
+                                    if wp.static(NOPEN):
+                                        npt = no_penetration_pair(c.dp, r, dr, normal[j] * 2.0,
+                                                                  va - motvel[j])
+                                        npsum += wp.spatial_top(npt)
+                                        npcount += wp.spatial_bottom(npt)
+                            dot_vr = wp.dot(dv, dr)
+                            viscdt = wp.max(viscdt, dot_vr / (rr2 + c.eta2))
+                            b_float = False
                             if wp.static(FLOAT):
-                                # floating neighbour: DDT 1 off for a when m_b <= 1.2 m_f
-                                # (DELTA_HEAVYFLOATING), DDT 2/3 skip the pair
-                                if b_float:
-                                    use_ddt = False
-                                    if wp.static(DDT == 1):
-                                        if massb <= c.mf * 1.2:
-                                            noddt = 1
-                                        else:
-                                            use_ddt = True
-                            if b_fluid:
-                                # z_a - z_b = r_ab,z
-                                if use_ddt:
+                                if b_fluid:
+                                    if int(ptype[j]) == 2:
+                                        b_float = True
+                                        massb = ft_mass[int(mk[j])]
+                            volb = massb / rhob
+                            csum += volb * wp.dot(dvc, grad)
+                            if not a_fluid:
+                                continue
+                            prb = press[j]
+                            pab = (pra + prb) / (rhoa * rhob)
+                            if wp.static(TENSILE):
+                                tensb = prb / (rhob * rhob)
+                                if prb > 0.0:
+                                    tensb = tensb * 0.01
+                                else:
+                                    tensb = tensb * (-0.2)
+                                fab = kernel_w(r, h, KER, DIM) / c.wdeltap
+                                fab = fab * fab
+                                pab += fab * fab * (tensa + tensb)
+                            if wp.static(VISCO == 1):
+                                alpha = c.visco
+                                if not b_fluid:
+                                    alpha = c.visco * c.visco_bf
+                                pab += pi_ab(alpha, c.cs0, h, c.eta2, dot_vr, rr2, rhoa, rhob)
+                            acc -= (massb * pab) * grad
+                            rdotgrad = fac * rr2
+                            if wp.static(VISCO >= 2):
+                                nu = c.visco
+                                if not b_fluid:
+                                    nu = c.visco * c.visco_bf
+                                acc += laminar_pair(nu, massb, rdotgrad, rhoa, rhob, rr2,
+                                                    c.eta2, dv)
+                            if wp.static(SPS):
+                                gvel += wp.outer(volb * (-dv), grad)
+                                taub = wp.spatial_vector()
+                                if b_fluid:
+                                    taub = tau[j]
+                                acc += massb * tau_dot(taua + taub, grad)
+                            if wp.static(DDT > 0):
+                                use_ddt = True
+                                if wp.static(FLOAT):
+                                    # floating neighbour: DDT 1 off for a when m_b <= 1.2 m_f
+                                    # (DELTA_HEAVYFLOATING), DDT 2/3 skip the pair
+                                    if b_float:
+                                        use_ddt = False
+                                        if wp.static(DDT == 1):
+                                            if massb <= c.mf * 1.2:
+                                                noddt = 1
+                                            else:
+                                                use_ddt = True
+                                if b_fluid:
+                                    # z_a - z_b = r_ab,z
+                                    if use_ddt:
+                                        ddts += ddt_pair(DDT, rhoa, rhob, massb, rdotgrad, rr2,
+                                                         c.eta2, dr[2], 0.0, c.rho0, c.ddtgz,
+                                                         c.inv_gamma)
+                                elif wp.static(MDBC and DDT == 1):
+                                    # mDBC: the boundary pairs count in DDT 1
+                                    # (physics/boundary_mdbc.py)
                                     ddts += ddt_pair(DDT, rhoa, rhob, massb, rdotgrad, rr2,
                                                      c.eta2, dr[2], 0.0, c.rho0, c.ddtgz,
                                                      c.inv_gamma)
-                            elif wp.static(MDBC and DDT == 1):
-                                # mDBC: the boundary pairs count in DDT 1 (physics/boundary_mdbc.py)
-                                ddts += ddt_pair(DDT, rhoa, rhob, massb, rdotgrad, rr2,
-                                                 c.eta2, dr[2], 0.0, c.rho0, c.ddtgz,
-                                                 c.inv_gamma)
-                            else:
-                                has_bound = 1
-                        if wp.static(SHIFT > 0):
-                            use = b_fluid
-                            if wp.static(FLOAT and SHIFT == 1):
-                                if b_float:
-                                    noshift = 1
-                            if not b_fluid:
-                                if wp.static(SHIFT == 1):
-                                    noshift = 1
-                                if wp.static(SHIFT == 2):
-                                    if int(ptype[j]) == 0:
+                                else:
+                                    has_bound = 1
+                            if wp.static(SHIFT > 0):
+                                use = b_fluid
+                                if wp.static(FLOAT and SHIFT == 1):
+                                    if b_float:
                                         noshift = 1
-                                    use = True
-                                if wp.static(SHIFT == 3):
-                                    use = True
-                            if use:
-                                gradc += volb * grad
-                                divr -= volb * rdotgrad
+                                if not b_fluid:
+                                    if wp.static(SHIFT == 1):
+                                        noshift = 1
+                                    if wp.static(SHIFT == 2):
+                                        if int(ptype[j]) == 0:
+                                            noshift = 1
+                                        use = True
+                                    if wp.static(SHIFT == 3):
+                                        use = True
+                                if use:
+                                    gradc += volb * grad
+                                    divr -= volb * rdotgrad
         if viscdt > 0.0:
             reduce_max(fmax, 2, i, viscdt)
         if not a_fluid:

@@ -379,12 +379,12 @@ class Simulation:
         n = int(ictl[I_NP])
         zone = self.p.zone[:n].numpy() if self.p.zone is not None else None
         excl = self.p.excl[:n].numpy().copy()
-        cells = (self.divider.cell_start, self.divider.cell_end)
+        old = self.divider
         self._allocate(capacity)
         # the next step's first interaction (and the inout gauges) use the cell lists of the
         # last division; the grid does not depend on the capacity
-        wp.copy(self.divider.cell_start, cells[0])
-        wp.copy(self.divider.cell_end, cells[1])
+        for name in ("cell_start", "cell_end", "bound_end"):
+            wp.copy(getattr(self.divider, name), getattr(old, name))
         restart = {k: snap[k] for k in RESTART_ARRAYS if k in snap}
         self._upload(snap, restart)
         self.ictl.assign(ictl)
@@ -462,7 +462,8 @@ class Simulation:
                           self.mdbc2.bmode, self.mdbc2.tangvel,
                           # any vec3 array where the kernel has no normals to read
                           self.normal if self.mdbc else self.mdbc2.tangvel,
-                          self.mdbc2.motvel, self.mdbc2.nopen], device=dev)
+                          self.mdbc2.motvel, self.mdbc2.nopen, self.divider.bound_end],
+                  device=dev)
         if self.acc_input is not None:
             self.acc_input.launch(self)
         wp.launch(fold_fmax, dim=FMAX_SLOTS, inputs=[self.ictl, self.fmax_bits], device=dev)
@@ -687,7 +688,7 @@ class Simulation:
         dv = self.divider
         if not dv.work_in_scratch:      # else views of _dbase
             arrays += [dv.keys, dv.values]
-        arrays += [dv.cell_start, dv.cell_end, dv.scratch, dv.log.idp,
+        arrays += [dv.cell_start, dv.cell_end, dv.bound_end, dv.scratch, dv.log.idp,
                    dv.log.pos, dv.log.vel, dv.log.rho, dv.log.reason, dv.log.time]
         for a in arrays:
             if id(a) in seen:
