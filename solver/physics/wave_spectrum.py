@@ -26,10 +26,16 @@ points, N_low = 1 + floor((n - 1) (fp - fmin) / (fmax - fmin)) of them at or bel
 df_i = (f_(i+1) - f_(i-1)) / 2 and df_(n-1) = f_n - f_(n-1) + (f_(n-1) - f_(n-2)) / 2 (their
 sum is fmax - fmin), a_i = sqrt(2 S(f_i) df_i).  N_low = 1 makes DualSPHysics's frequencies
 NaN: such a ``waves`` is refused with the least count that works.
-Phases phi_i (``randomseed`` is required, as in DualSPHysics): 0 for ``randomseed`` 0 (DualSPHysics's zero-phase series, reproduced exactly);
-for another seed, phi_i = 2 pi u_i with u_i the uniform numbers of numpy's PCG64 generator
-seeded with the seed (a random-phase sea, Goda 2000 section 11.2; the realisation differs
-from DualSPHysics's, whose generator is not public).
+``random`` discretisation (DualSPHysics 5.4's, reproduced to the printed digits): the
+regular bin edges fmin + j df, j = 1 .. N - 1, each moved by (u_j - 1/2) df, u_j =
+U_(37+N+j-1) below; df_i = df - df u_i + df u_(i+1) (u_0 = u_N = 1/2), f_i at the bin centres.
+Random numbers (``randomseed`` is required, as in DualSPHysics; an integer 0 .. 2^32 - 1):
+U_k = o_k / 2^32 with o_k the outputs of the Mersenne Twister MT19937 seeded with the seed
+(:mod:`mersenne_twister`, C++'s std::mt19937); DualSPHysics 5.4 draws o_0 .. o_36 before the
+phases (so for every seed, N and discretisation compared, tests/data/dualsphysics).
+Phases phi_i: 0 for seed 0 (DualSPHysics's zero-phase series; U_37 .. U_(36+N) are still
+drawn), else phi_i = 2 pi (1 - U_(37+i)) (a random-phase sea, Goda 2000 section 11.2): the
+series of DualSPHysics 5.4 for the same seed, to 1e-12 m.
 
 Paddle motion, with tau = t - ``start`` (held at ``duration`` when duration > 0, 0 before
 start), the series time s = tau + ``serieini``, theta_i = omega_i s + phi_i, G =
@@ -52,8 +58,9 @@ with B-_ij the difference-frequency (set-down) transfer function of Sharma & Dea
 (DualSPHysics 5.4's Elevation_o2 holds these difference terms only: its series are matched
 to 1e-12).  The theoretical values carry the ramp and are 0 outside [start, end].
 
-Not supported (exit 2 naming the option): the ``stretched`` and ``random`` discretisations
-(``stretched`` is DualSPHysics's default), discretisations other than ``regular`` on
+Not supported (exit 2 naming the option): the ``stretched`` discretisation (DualSPHysics's
+default, its "Energy Stretched": N bins, at most 2 (fmax - fmin) / N wide, of about equal
+energy; its partition rule is not published), discretisations other than ``regular`` on
 ``<piston_focused>``, ``waveorder`` 2, ``autofit``,
 ``<saveseriewaves>``, ``<calcserielength>``, AWAS on these paddles, and the second-order
 velocities of ``<savemotion>`` (its files hold Time, the motion, Elevation_o1, Elevation_o2
@@ -71,6 +78,7 @@ import numpy as np
 
 from ..errors import InputError
 from ..io.text_files import write_lines
+from . import mersenne_twister as mt
 from . import wave_focused as wfo
 from . import wave_theory as wt
 from .wave_paddle import FLAP, PISTON, SaveMotion, is_active, paddle_axes, paddle_header, value
@@ -78,8 +86,10 @@ from .wave_paddle import FLAP, PISTON, SaveMotion, is_active, paddle_axes, paddl
 JONSWAP, PIERSON_MOSKOWITZ = "jonswap", "pierson-moskowitz"
 _SPECTRUM_NAMES = {JONSWAP: "JONSWAP", PIERSON_MOSKOWITZ: "Pierson-Moskowitz"}
 _DISCRETIZATIONS = ("regular", "random", "stretched", "cosstretched")
-_SUPPORTED_DISCRETIZATIONS = ("regular", "cosstretched")
-_DISCRETIZATION_NAMES = {"regular": "Regular", "cosstretched": "Cosine Stretched"}
+_SUPPORTED_DISCRETIZATIONS = ("regular", "random", "cosstretched")
+_DISCRETIZATION_NAMES = {"regular": "Regular", "random": "Random",
+                         "cosstretched": "Cosine Stretched"}
+SEED_SKIP = 37          # MT19937 outputs drawn before the phases
 RANGE_STEP = 0.005      # Hz, the grid of the frequency range
 RANGE_LEVEL = 0.01      # S / S(fp) at the ends of the range
 
@@ -147,11 +157,27 @@ def cosine_stretched_discretization(fmin: float, fp: float, fmax: float, n: int)
     return f[:n], width
 
 
+def seeded_uniforms(seed: int, start: int, count: int) -> np.ndarray:
+    """u_j = o_j / 2^32 for j = start .. start + count - 1, o_j the outputs of MT19937(seed)."""
+    return mt.outputs(seed, start + count)[start:].astype(np.float64) / 4294967296.0
+
+
+def random_discretization(fmin: float, fmax: float, n: int, seed: int) -> tuple:
+    """(f_i, df_i) [Hz] of the ``random`` discretisation: bin edges moved from the regular
+    ones by (u_j - 1/2) df, u_j = u_(37+n+j-1) for the inner edges j = 1 .. n - 1 and 1/2 at
+    fmin and fmax; df_i = df - df u_i + df u_(i+1), f_i at the bin centres."""
+    width = (fmax - fmin) / n
+    u = np.concatenate([[0.5], seeded_uniforms(seed, SEED_SKIP + n, n - 1), [0.5]])
+    inner = fmin + np.arange(1, n) * width + (u[1:-1] - 0.5) * width
+    edges = np.concatenate([[fmin], inner, [fmax]])
+    return 0.5 * (edges[:-1] + edges[1:]), width - width * u[:-1] + width * u[1:]
+
+
 def phases(seed: int, n: int) -> np.ndarray:
-    """phi_i [rad]: zeros for seed 0, else 2 pi times PCG64(seed) uniform numbers."""
+    """phi_i [rad]: zeros for seed 0, else 2 pi (1 - u_(37+i)) (MT19937(seed) uniforms)."""
     if seed == 0:
         return np.zeros(n)
-    return 2.0 * math.pi * np.random.Generator(np.random.PCG64(seed)).random(n)
+    return 2.0 * math.pi * (1.0 - seeded_uniforms(seed, SEED_SKIP, n))
 
 
 def set_down_coefficients(k, omega, depth: float, gravity: float) -> np.ndarray:
@@ -195,7 +221,7 @@ class SpectrumPaddle:
     end: float                   # s, end of the theoretical series
     depth: float                 # m
     spectrum: str                # JONSWAP or PIERSON_MOSKOWITZ
-    discretization: str          # "regular" or "cosstretched"
+    discretization: str          # "regular", "random" or "cosstretched"
     hs: float                    # m, significant height
     tp: float                    # s, peak period
     gamma: float                 # -, JONSWAP peak enhancement
@@ -328,9 +354,11 @@ def _spectrum_options(node):
     disc = _text(node, "discretization", "regular" if focused else "stretched")
     if disc not in _DISCRETIZATIONS:
         raise InputError(f"<{node.tag}><discretization value=\"{disc}\"> is not known",
-                         line=node.line, valid="regular, random, stretched or cosstretched")
+                         line=node.line, valid="regular, random, stretched or cosstretched "
+                         "(stretched, the default, is not supported)")
     if disc not in _SUPPORTED_DISCRETIZATIONS or (focused and disc != "regular"):
-        valid = "regular" if focused else " or ".join(_SUPPORTED_DISCRETIZATIONS)
+        valid = ("regular" if focused else ", ".join(_SUPPORTED_DISCRETIZATIONS[:-1])
+                 + " or " + _SUPPORTED_DISCRETIZATIONS[-1])
         raise InputError(f"<{node.tag}><discretization value=\"{disc}\">: the {disc} "
                          "discretisation is not supported"
                          + ("" if focused else " (stretched is the default)"),
@@ -347,14 +375,19 @@ def _spectrum_options(node):
     if n < 1:
         raise InputError(f"<{node.tag}><waves value=\"{n}\"> must be >= 1", line=node.line,
                          valid="the number of wave components (default 50; focused 128)")
-    seed = int(value(node, "randomseed", what="the seed of the random phases (0: none)"))
-    return spectrum, disc, n, seed
+    seed = value(node, "randomseed", what="the seed of the random phases (0: none)")
+    if not (0 <= seed < 2 ** 32 and seed == int(seed)):
+        raise InputError(f"<{node.tag}><randomseed value=\"{seed:g}\"> is not a seed",
+                         line=node.line, valid="an integer in [0, 4294967295] (0: zero phases)")
+    return spectrum, disc, n, int(seed)
 
 
-def _discretize(node, disc, fmin, tp, fmax, n) -> tuple:
-    """(f_i, df_i) [Hz] of the ``regular`` or ``cosstretched`` discretisation."""
+def _discretize(node, disc, fmin, tp, fmax, n, seed) -> tuple:
+    """(f_i, df_i) [Hz] of the ``regular``, ``random`` or ``cosstretched`` discretisation."""
     if disc == "regular":
         return regular_discretization(fmin, fmax, n)
+    if disc == "random":
+        return random_discretization(fmin, fmax, n, seed)
     if cosine_stretched_low_count(fmin, 1.0 / tp, fmax, n) < 2:
         least = n + 1           # fmin < fp, so the count grows past 2
         while cosine_stretched_low_count(fmin, 1.0 / tp, fmax, least) < 2:
@@ -387,7 +420,7 @@ def parse_spectrum_paddle(node, mk_of_bound, prm, gravity) -> SpectrumPaddle:
                          valid=f"a hinge height in ({-depth}, {depth}) m")
     density = lambda f: spectral_density(f, spectrum, hs, tp, gamma)  # noqa: E731
     fmin, fmax = frequency_range(density, tp)
-    freq, width = _discretize(node, disc, fmin, tp, fmax, n)
+    freq, width = _discretize(node, disc, fmin, tp, fmax, n, seed)
     dens = density(freq)
     k = np.array([wt.wave_number(1.0 / f, depth, gravity) for f in freq])
     focus = None
@@ -483,6 +516,17 @@ def write_savemotion(outdir, p: SpectrumPaddle, path_of) -> list:
     return paths
 
 
+def bar_edges(p: SpectrumPaddle) -> tuple:
+    """The left and right ends [Hz] of the bars of ``_Energy.csv`` as DualSPHysics computes
+    them: fmin + the running sum of the widths (right = left + df_i); for ``random``,
+    f_i - df_i / 2 (fmin for the first) and the next bar's left end (fmax for the last)."""
+    if p.discretization == "random":
+        left = np.concatenate([[p.fmin], p.freq[1:] - p.width[1:] / 2])
+        return left, np.append(left[1:], p.fmax)
+    left = p.fmin + np.concatenate([[0.0], np.cumsum(p.width)[:-1]])
+    return left, left + p.width
+
+
 def write_energy(outdir, p: SpectrumPaddle) -> str:
     """``WavePaddle_mkb%04d_Energy.csv``: the discretised spectrum and its bars."""
     g = lambda v: f"{v:g}"  # noqa: E731
@@ -490,12 +534,13 @@ def write_energy(outdir, p: SpectrumPaddle) -> str:
     lines = _spectrum_lines(p) + [
         f"WaveHeight-significant: {g(p.hs)} [m]", f"WavePeriod-peak: {g(p.tp)} [s]",
         "Peak coefficient: " + (g(p.gamma) if p.spectrum == JONSWAP else "NONE"),
-        "Random seed: 0", f"Frequency range: {g(p.fmin)} - {g(p.fmax)} [Hz]", "",
+        f"Random seed: {p.seed if p.discretization == 'random' else 0}",
+        f"Frequency range: {g(p.fmin)} - {g(p.fmax)} [Hz]", "",
         "Frequency [Hz];Energy [m^2*s];Af;;;BarFreq;BarEnergy"]
-    left = p.fmin + np.concatenate([[0.0], np.cumsum(p.width)[:-1]])
+    left, right = bar_edges(p)
     bars = []
-    for fl, w, s in zip(left, p.width, p.density):
-        bars += [(fl, None), (fl, s), (fl + w, s)]
+    for fl, fr, s in zip(left, right, p.density):
+        bars += [(fl, None), (fl, s), (fr, s)]
     bars.append((p.fmax, None))
     for i, (bf, be) in enumerate(bars):
         row = (f"{e(p.freq[i])};{e(p.density[i])};{e(p.width[i])};;;" if i < len(p.freq)

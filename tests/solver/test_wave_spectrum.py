@@ -1,7 +1,7 @@
 """Irregular-wave paddles (physics/wave_spectrum.py): the spectrum, its discretisation, the
-paddle series and the savemotion files equal DualSPHysics 5.4's for the zero-phase seed
-(tests/data/dualsphysics/wave_spectrum, see SOURCE.md there); with another seed the component
-amplitudes still equal DualSPHysics's and the paddle motion carries the target Hm0 and Tp;
+paddle series and the savemotion files equal DualSPHysics 5.4's for the zero-phase seed and
+for seed 3 (tests/data/dualsphysics/wave_spectrum, see SOURCE.md there); the paddle motion
+carries the target Hm0 and Tp;
 the paddle particles follow the series in a run and a restart continues it bitwise;
 unsupported options stop with exit 2 naming them."""
 
@@ -79,26 +79,22 @@ def test_zero_phase_series_equal_dualsphysics(paddles, tmp_path):
             assert np.max(np.abs(exact[k - 1] - ref[1:, k])) <= 5.0001e-7, (name, cols[k])
 
 
-def _fitted_amplitudes(t, signal, freq):
-    """The amplitudes of a sum of sines at the known frequencies (least squares)."""
-    arg = 2 * math.pi * np.outer(t, freq)
-    basis = np.hstack([np.cos(arg), np.sin(arg)])
-    c = np.linalg.lstsq(basis, signal, rcond=None)[0]
-    return np.hypot(c[:len(freq)], c[len(freq):])
-
-
-def test_seeded_series_has_the_target_spectrum(paddles):
-    """Seed 3 (mkbound 3): DualSPHysics's 200 s series holds our component amplitudes (1e-9
-    relative; its phases come from its own generator); the elevation implied by our paddle
-    motion (piston stroke spectrum times H/S per frequency) has Hm0 and Tp within 5 % of the
-    target."""
+def test_seeded_series_has_the_target_spectrum(paddles, tmp_path):
+    """Seed 3 (mkbound 3): DualSPHysics's 200 s _Serie.csv (elevation and piston series) to
+    1e-12 m and its savemotion file to the 6 printed decimals (its phases 2 pi (1 - u) from
+    MT19937(3)); the elevation implied by our paddle motion (piston stroke spectrum times H/S
+    per frequency) has Hm0 and Tp within 5 % of the target."""
     p = paddles[2]
     _, ref = read_serie(os.path.join(DATA, "WavePaddle_mkb0003_Serie.csv"))
-    np.testing.assert_allclose(_fitted_amplitudes(ref[:, 0], ref[:, 1], p.freq), p.amp,
-                               rtol=1e-9)
-    m1 = np.array([wt.piston_height_over_stroke(k * p.depth) for k in p.k])
-    np.testing.assert_allclose(_fitted_amplitudes(ref[:, 0], ref[:, 3], p.freq) * m1, p.amp,
-                               rtol=1e-9)
+    (path,) = wsp.write_series(tmp_path, p)
+    _, ours = read_serie(path)
+    assert ours.shape == ref.shape
+    assert np.max(np.abs(ours - ref)) < 1e-12
+    (path,) = wsp.write_savemotion(tmp_path, p, wpad.savemotion_name)
+    _, cols, ref = read_dsph(os.path.join(DATA, "WavePaddle_mkb0003.csv"))
+    _, _, ours = read_dsph(path)
+    assert ours.shape == ref.shape
+    assert np.max(np.abs(ours - ref)) <= 1.0000001e-6
     dt = 0.05
     t = np.arange(int(2000 / dt)) * dt
     x = p.motion(t)
@@ -242,7 +238,7 @@ _REGULAR = XmlNode("discretization", {"value": "regular"})
 
 @pytest.mark.parametrize("extra,word", [
     ([], "stretched"),
-    ([XmlNode("discretization", {"value": "random"})], "random"),
+    ([XmlNode("discretization", {"value": "stretched"})], "regular, random or cosstretched"),
     ([_REGULAR, XmlNode("waveorder", {"value": "2"})], "waveorder"),
     ([_REGULAR, XmlNode("serieini", {"value": "0", "autofit": "true"})], "autofit"),
     ([_REGULAR, XmlNode("saveseriewaves", {"timemax": "10"}, line=9)], "saveseriewaves"),

@@ -1,0 +1,98 @@
+"""Seeded spectrum paddles against DualSPHysics 5.4: the ``random`` discretisation and the
+phases of a seed, both from MT19937 (physics/mersenne_twister.py).
+
+tests/data/dualsphysics/wave_spectrum_random/SOURCE.md says how the files were made.
+"""
+
+import os
+
+import numpy as np
+import pytest
+
+from gencase.xmlread import parse_file
+from sphsolver.errors import InputError
+from sphsolver.io import XmlNode
+from sphsolver.physics import mersenne_twister as mt
+from sphsolver.physics import wave_paddle as wpad
+from sphsolver.physics import wave_spectrum as wsp
+
+from test_wave_paddle import fake_case, read_dsph
+from test_wave_spectrum import PRM, _spectrum_node, read_serie
+
+DATA = os.path.join(os.path.dirname(__file__), "..", "data", "dualsphysics",
+                    "wave_spectrum_random")
+
+
+@pytest.fixture(scope="module")
+def paddles():
+    root = parse_file(os.path.join(DATA, "SpectrumRandom2D_Def.xml"))
+    node = root.find("execution").find("special").find("wavepaddles")
+    return wpad.parse_wavepaddles(node, fake_case(range(1, 4)),
+                                  {"TimeMax": 12.0, "TimeOut": 0.1})
+
+
+def test_mersenne_twister_reference_outputs():
+    """std::mt19937's defining values: the 10000th output of the default seed 5489 is
+    4123659995 (C++11 [rand.predef]); seed 0 starts 2357136044, 2546248239."""
+    assert int(mt.outputs(5489, 10000)[-1]) == 4123659995
+    assert [int(v) for v in mt.outputs(0, 2)] == [2357136044, 2546248239]
+    assert len(mt.outputs(1, 0)) == 0
+
+
+def test_energy_files_equal_dualsphysics(paddles, tmp_path):
+    """The random bins of seeds 5 and 0 and the regular bins of seed 2^32 - 1: the
+    _Energy.csv files are identical, every printed digit."""
+    assert [(p.discretization, p.seed) for p in paddles] == [
+        ("random", 5), ("random", 0), ("regular", 4294967295)]
+    for p in paddles:
+        ours = wsp.write_energy(tmp_path, p)
+        name = os.path.basename(ours)
+        assert open(ours).read() == open(os.path.join(DATA, name)).read(), name
+
+
+@pytest.mark.parametrize("mkbound", [1, 2, 3])
+def test_series_and_motion_equal_dualsphysics(paddles, tmp_path, mkbound):
+    """_Serie.csv (elevation to 2nd order and paddle series) to 1e-12 m, the savemotion
+    columns (motion, elevations, velocities) to their 6 printed decimals: the random-phase
+    piston of seed 5 (start, gain, ramp, serieini), the zero-phase flap of seed 0 with random
+    bins and the random-phase flap of seed 2^32 - 1."""
+    p = paddles[mkbound - 1]
+    (path,) = wsp.write_series(tmp_path, p)
+    head_ref, ref = read_serie(os.path.join(DATA, os.path.basename(path)))
+    head, ours = read_serie(path)
+    assert head == head_ref
+    assert ours.shape == ref.shape
+    assert np.max(np.abs(ours - ref)) < 1e-12
+    (path,) = wsp.write_savemotion(tmp_path, p, wpad.savemotion_name)
+    head_ref, cols_ref, ref = read_dsph(os.path.join(DATA, os.path.basename(path)))
+    head, cols, ours = read_dsph(path)
+    assert [h for h in head_ref if not h.startswith("Execution mode")] == head
+    assert cols == cols_ref[:len(cols)]        # Velx_o2, Velz_o2 are not written
+    assert ours.shape == (ref.shape[0], len(cols))
+    assert np.max(np.abs(ours - ref[:, :len(cols)])) <= 1.0000001e-6
+
+
+def test_random_bins_follow_the_seed(paddles):
+    """Each inner edge of the random bins lies within df / 2 of its regular edge, the bins
+    fill [fmin, fmax], another seed moves them; seed 0 keeps zero phases."""
+    p = paddles[0]
+    n = len(p.freq)
+    df = (p.fmax - p.fmin) / n
+    edges = p.fmin + np.concatenate([[0.0], np.cumsum(p.width)])
+    assert edges[-1] == pytest.approx(p.fmax, abs=1e-12)
+    assert np.all(np.abs(edges[1:-1] - (p.fmin + np.arange(1, n) * df)) < df / 2)
+    np.testing.assert_allclose(p.freq, 0.5 * (edges[:-1] + edges[1:]), rtol=0, atol=1e-12)
+    other = wsp.random_discretization(p.fmin, p.fmax, n, 6)
+    assert not np.allclose(other[1], p.width)
+    assert not paddles[1].phase.any() and paddles[0].phase.any()
+
+
+@pytest.mark.parametrize("seed", ["-1", "4294967296", "2.5"])
+def test_seed_outside_the_generator_is_refused(seed):
+    node = _spectrum_node([XmlNode("discretization", {"value": "random"})])
+    node.children[0].children = [c for c in node.children[0].children
+                                 if c.tag != "randomseed"]
+    node.children[0].children.append(XmlNode("randomseed", {"value": seed}))
+    with pytest.raises(InputError) as exc:
+        wpad.parse_wavepaddles(node, fake_case([1]), PRM)
+    assert "randomseed" in str(exc.value) and "4294967295" in str(exc.value)
