@@ -12,8 +12,9 @@ Hm0), Tp = ``waveperiod`` (peak period), fp = 1 / Tp:
         beta = 0.0624 / (0.230 + 0.0336 gamma - 0.185 / (1.9 + gamma)),
         sigma = 0.07 (f <= fp), 0.09 (f > fp)
 (the constants DualSPHysics 5.4 uses: its ``_Energy.csv`` is reproduced to 1e-12).
-Frequency range: the multiples of 0.005 Hz at or below the two frequencies where S falls to
-1 % of S(fp) (fmin the one below fp, fmax the one above).  ``regular`` discretisation: N =
+Frequency range: the multiples of 0.005 Hz (0 included) at or below the two frequencies where
+S falls to 1 % of S(fp) (fmin the one below fp, fmax the one above), fmax at most 5 Hz (as
+DualSPHysics 5.4; a spectrum starting above 5 Hz is refused).  ``regular`` discretisation: N =
 ``waves`` bins of width df = (fmax - fmin) / N, component i at the bin centre
 f_i = fmin + (i + 1/2) df with amplitude a_i = sqrt(2 S(f_i) df) [m] (deterministic-amplitude
 synthesis, Tucker et al. 1984), so that Hm0 = 4 sqrt(sum a_i^2 / 2) -> Hs as N grows.
@@ -92,6 +93,7 @@ _DISCRETIZATION_NAMES = {"regular": "Regular", "random": "Random",
 SEED_SKIP = 37          # MT19937 outputs drawn before the phases
 RANGE_STEP = 0.005      # Hz, the grid of the frequency range
 RANGE_LEVEL = 0.01      # S / S(fp) at the ends of the range
+RANGE_TOP = 5.0         # Hz, the highest fmax
 
 _COMMON = {"mkbound", "start", "duration", "depth", "spectrum", "discretization", "waveorder",
            "waveheight", "waveperiod", "gainstroke", "peakcoef", "waves", "randomseed",
@@ -118,15 +120,16 @@ def spectral_density(f, spectrum: str, hs: float, tp: float, gamma: float):
 
 
 def frequency_range(density, tp: float) -> tuple:
-    """(fmin, fmax) [Hz]: the grid points (RANGE_STEP apart) at or below the frequencies
-    where density(f) = RANGE_LEVEL density(fp), below and above fp = 1 / tp."""
+    """(fmin, fmax) [Hz]: the grid points (RANGE_STEP apart, from 0) at or below the
+    frequencies where density(f) = RANGE_LEVEL density(fp), below and above fp = 1 / tp;
+    fmax at most RANGE_TOP (fmin >= RANGE_TOP when the spectrum lies above it)."""
     fp = 1.0 / tp
     level = RANGE_LEVEL * float(density(fp))
     grid = np.arange(1, int(math.ceil(20.0 * fp / RANGE_STEP)) + 1) * RANGE_STEP
     above = density(grid) >= level
     first = int(np.argmax(above))
     last = len(grid) - 1 - int(np.argmax(above[::-1]))
-    return grid[first - 1] if first > 0 else grid[0], grid[last]
+    return grid[first - 1] if first > 0 else 0.0, min(grid[last], RANGE_TOP)
 
 
 def regular_discretization(fmin: float, fmax: float, n: int) -> tuple:
@@ -420,6 +423,11 @@ def parse_spectrum_paddle(node, mk_of_bound, prm, gravity) -> SpectrumPaddle:
                          valid=f"a hinge height in ({-depth}, {depth}) m")
     density = lambda f: spectral_density(f, spectrum, hs, tp, gamma)  # noqa: E731
     fmin, fmax = frequency_range(density, tp)
+    if fmin >= fmax:
+        raise InputError(f"<{node.tag}><waveperiod value=\"{tp:g}\">: the spectrum lies above "
+                         f"{RANGE_TOP:g} Hz, where the frequency range ends", line=node.line,
+                         valid=f"a peak period whose spectrum starts below {RANGE_TOP:g} Hz "
+                         "(Tp above about 0.2 s)")
     freq, width = _discretize(node, disc, fmin, tp, fmax, n, seed)
     dens = density(freq)
     k = np.array([wt.wave_number(1.0 / f, depth, gravity) for f in freq])

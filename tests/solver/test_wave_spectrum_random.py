@@ -1,7 +1,9 @@
-"""Seeded spectrum paddles against DualSPHysics 5.4: the ``random`` discretisation and the
-phases of a seed, both from MT19937 (physics/mersenne_twister.py).
+"""Spectrum paddles against DualSPHysics 5.4: the ``random`` discretisation and the phases
+of a seed, both from MT19937 (physics/mersenne_twister.py), and the frequency range at the
+ends of the peak periods.
 
-tests/data/dualsphysics/wave_spectrum_random/SOURCE.md says how the files were made.
+tests/data/dualsphysics/wave_spectrum_random/ and wave_spectrum_range/ (SOURCE.md there) say
+how the files were made.
 """
 
 import os
@@ -21,6 +23,7 @@ from test_wave_spectrum import PRM, _spectrum_node, read_serie
 
 DATA = os.path.join(os.path.dirname(__file__), "..", "data", "dualsphysics",
                     "wave_spectrum_random")
+RANGE_DATA = os.path.join(DATA, "..", "wave_spectrum_range")
 
 
 @pytest.fixture(scope="module")
@@ -96,3 +99,37 @@ def test_seed_outside_the_generator_is_refused(seed):
     with pytest.raises(InputError) as exc:
         wpad.parse_wavepaddles(node, fake_case([1]), PRM)
     assert "randomseed" in str(exc.value) and "4294967295" in str(exc.value)
+
+
+def test_frequency_range_ends_as_in_dualsphysics(tmp_path):
+    """Short periods: fmax stops at 5 Hz (Pierson-Moskowitz Tp 0.3, 0.5 s; JONSWAP 0.4 s)
+    while Tp 0.7 and 0.55 s end below it; Tp 200 s starts at 0 Hz: the _Energy.csv files of
+    all seven paddles equal DualSPHysics's (13 printed digits, last digit +-1)."""
+    root = parse_file(os.path.join(RANGE_DATA, "SpectrumRange2D_Def.xml"))
+    node = root.find("execution").find("special").find("wavepaddles")
+    ps = wpad.parse_wavepaddles(node, fake_case(range(1, 8)), {"TimeMax": 0.001,
+                                                                 "TimeOut": 0.001})
+    assert [(p.fmin, p.fmax) for p in ps][:2] == [(2.08, 5.0), (1.245, 5.0)]
+    assert ps[6].fmin == 0.0
+    for p in ps:
+        ours = open(wsp.write_energy(tmp_path, p)).read().splitlines()
+        ref = open(os.path.join(RANGE_DATA, f"WavePaddle_mkb{p.mkbound:04d}_Energy.csv")
+                   ).read().splitlines()
+        assert ours[:10] == ref[:10]
+        assert len(ours) == len(ref)
+        for a, b in zip(ours[10:], ref[10:]):
+            x = [float(v) for v in a.split(";") if v.strip()]
+            y = [float(v) for v in b.split(";") if v.strip()]
+            np.testing.assert_allclose(x, y, rtol=2e-12, atol=0)
+
+
+def test_spectrum_above_the_range_is_refused():
+    """Tp 0.1 s puts the whole spectrum above 5 Hz (DualSPHysics prints a range of 5 - 10 Hz
+    there): exit 2 naming waveperiod."""
+    node = _spectrum_node([XmlNode("discretization", {"value": "regular"})])
+    node.children[0].children = [c for c in node.children[0].children
+                                 if c.tag != "waveperiod"]
+    node.children[0].children.append(XmlNode("waveperiod", {"value": "0.1"}))
+    with pytest.raises(InputError) as exc:
+        wpad.parse_wavepaddles(node, fake_case([1]), PRM)
+    assert "waveperiod" in str(exc.value) and "5 Hz" in str(exc.value)
