@@ -167,7 +167,7 @@ def seeded_uniforms(seed: int, start: int, count: int) -> np.ndarray:
 
 def random_discretization(fmin: float, fmax: float, n: int, seed: int) -> tuple:
     """(f_i, df_i) [Hz] of the ``random`` discretisation: bin edges moved from the regular
-    ones by (u_j - 1/2) df, u_j = u_(37+n+j-1) for the inner edges j = 1 .. n - 1 and 1/2 at
+    ones by (u_j - 1/2) df, u_j = U_(37+n+j-1) for the inner edges j = 1 .. n - 1 and 1/2 at
     fmin and fmax; df_i = df - df u_i + df u_(i+1), f_i at the bin centres."""
     width = (fmax - fmin) / n
     u = np.concatenate([[0.5], seeded_uniforms(seed, SEED_SKIP + n, n - 1), [0.5]])
