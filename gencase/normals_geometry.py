@@ -18,7 +18,8 @@ The final normal, the vector from p to the boundary limit [m], combines them as 
 does (``JNormalsMarrone::ComputeNormalsMarrone``, tolerance t = 1e-4 dp):
     - inside pairs (o >= -t) with d <= D exist: the smallest such d; if one pair has it,
       n = q - p of that pair, else the mean of d u over the pairs with that d (one per
-      distinct u);
+      distinct u, the first inside pair of each u); none (the nearest pair's u belongs to a
+      deeper pair before it, two parallel shapes): n = 0, as JNormalsMarrone leaves it;
     - else: per distinct u the pair whose corner c is nearest; the nearest corner over them
       gives n = c - p, unless three distinct corners tie, where n = (intersection of the
       three planes) - p;
@@ -192,14 +193,15 @@ def distinct_normals(p: np.ndarray, pr: PaddedPairs, use: np.ndarray, norin: np.
 
 def inside_normals(p: np.ndarray, sel: DistinctNormals, dmin: np.ndarray, tol: float):
     """Normals (M, 3) m of particles with inside pairs: q - p of the one pair at the
-    smallest depth ``dmin`` (M,), else the mean of d u over the pairs at that depth."""
+    smallest depth ``dmin`` (M,), the mean of d u over several, 0 where none is kept."""
     near = sel.used & (np.abs(sel.d - dmin[:, None]) <= tol)
     n_near = near.sum(axis=1)
     total = np.zeros_like(p)
     for s in range(near.shape[1]):
         total = np.where(near[:, s, None], total + sel.u[:, s] * sel.d[:, s, None], total)
     first = sel.corner[np.arange(len(p)), np.argmax(near, axis=1)] - p
-    return np.where((n_near == 1)[:, None], first, total / n_near[:, None])
+    mean = total / np.maximum(n_near, 1)[:, None]
+    return np.where((n_near == 1)[:, None], first, mean)
 
 
 def corner_normals(p: np.ndarray, sel: DistinctNormals, tol: float):

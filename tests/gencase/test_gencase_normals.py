@@ -178,3 +178,18 @@ def test_sphere_normals_end_on_the_sphere(tmp_path):
     has = np.any(n != 0, axis=1)
     assert expect.sum() > 10 and np.array_equal(has, expect)
     np.testing.assert_allclose(np.linalg.norm(p[has] + n[has] - c, axis=1), 0.49, atol=1e-6)
+
+
+@pytest.mark.parametrize("order, expected", [((0, 1), 0.0), ((1, 0), 0.01)])
+def test_geometry_normal_under_two_parallel_shapes(order, expected):
+    """Two shapes with the same normal (+z) over a particle, 0.02 m and 0.01 m above it, the
+    projection inside both: the nearer one counts only where it comes first; where the
+    deeper one comes first, the nearer one's u is already taken and no pair is at the
+    smallest depth, so the normal is 0 (JNormalsMarrone's rule), not a mean over none."""
+    from gencase.normals_geometry import geometry_normals
+    tri = np.array([[-1.0, -1.0, 0.0], [1.0, -1.0, 0.0], [0.0, 1.0, 0.0]])
+    shapes = np.array([tri + [0, 0, 0.02], tri + [0, 0, 0.01]])[list(order)]
+    pos = np.array([[0.0, 0.0, 0.0], [0.0, 0.0, 0.015]])
+    n = geometry_normals(pos, shapes, 0.04, 0.01)
+    np.testing.assert_allclose(n[0], [0.0, 0.0, expected], atol=1e-15)
+    np.testing.assert_allclose(n[1], [0.0, 0.0, 0.005], atol=1e-15)    # only the upper one
