@@ -204,6 +204,8 @@ class InOut(InOutRecords):
         i32 = lambda vals: wp.array(np.asarray(vals, dtype=np.int32), dtype=wp.int32, device=dev)
         self.w_dir = v3([z.direction for z in Z])
         self.w_plane = v3([z.plane_point for z in Z])
+        self.w_plane32 = wp.array(np.array([z.plane_f32() for z in Z]), dtype=wp.vec4d,
+                                  device=dev)
         lo = np.array([z.box_min for z in Z])
         hi = np.array([z.box_max for z in Z])
         self.w_lo = v3(np.where(np.isfinite(lo), lo, -1e300))
@@ -647,7 +649,7 @@ class InOut(InOutRecords):
                 raise ValueError("update_buffer needs the cell grid for extrapolated zones")
             wp.launch(extrapolate_kernel, dim=dim,
                       inputs=[grid, 1 if sorted_index else 0, pos, ptype, zone, ictl,
-                              self.w_plane, self.w_dir, self.w_do_rho, self.w_do_vel,
+                              self.w_plane32, self.w_do_rho, self.w_do_vel,
                               wp.float64(self.config.determ_limit), float(self.h),
                               self.kernel, self.dim, float(self.mass), self.w_images,
                               int(self.w_images.shape[0]), self.w_dom[0], self.w_dom[1],

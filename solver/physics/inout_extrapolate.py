@@ -208,9 +208,7 @@ def store_extrapolated(i: int, dim: int, determ_limit: wp.float64, cr: int, cv: 
 @wp.kernel
 def extrapolate_kernel(grid: CellGrid, use_sorted_index: int, pos: wp.array(dtype=wp.vec3d),
                        ptype: wp.array(dtype=Any), zone: wp.array(dtype=wp.int32),
-                       ictl: wp.array(dtype=wp.int32),
-                       plane_point: wp.array(dtype=wp.vec3d),
-                       direction: wp.array(dtype=wp.vec3d),
+                       ictl: wp.array(dtype=wp.int32), plane: wp.array(dtype=wp.vec4d),
                        do_rho: wp.array(dtype=wp.int32), do_vel: wp.array(dtype=wp.int32),
                        determ_limit: wp.float64, h: float, kernel: int, dim: int,
                        mass: float, images: wp.array(dtype=wp.vec3d), nimg: int,
@@ -218,7 +216,8 @@ def extrapolate_kernel(grid: CellGrid, use_sorted_index: int, pos: wp.array(dtyp
                        vel: wp.array(dtype=wp.vec3), rho: wp.array(dtype=float)):
     """Ghost-node extrapolation for buffer particles (zone >= 0); reads only normal fluid
     neighbours, so writing the buffer particles' own values in place is safe; particles
-    i < n."""
+    i < n.  ``plane[z]``: (a, b, c, d) of the zone's plane in float32 values
+    (:meth:`InOutZone.plane_f32`)."""
     i = wp.tid()
     if halted_or_beyond(ictl, i):
         return
@@ -230,8 +229,12 @@ def extrapolate_kernel(grid: CellGrid, use_sorted_index: int, pos: wp.array(dtyp
     if cr == 0 and cv == 0:
         return
     xp = pos[i]
-    nd = direction[z]
-    dist = wp.abs(wp.dot(xp - plane_point[z], nd))
+    # the ghost node from the float32 plane in float64 arithmetic, as DualSPHysics: for a
+    # particle on the lattice it lands ~1e-8 m off the fluid particle mirrored there,
+    # which then counts (the coincidence test is rr2 < 1e-18 m^2)
+    pl = plane[z]
+    nd = wp.vec3d(pl[0], pl[1], pl[2])
+    dist = wp.abs(wp.dot(xp, nd) + pl[3]) / wp.length(nd)
     xg = xp + nd * (wp.float64(2.0) * dist)
     # float64 accumulators: rho sums, rho gradient, velocity sums and gradients, matrix A
     zero = wp.float64(0.0)

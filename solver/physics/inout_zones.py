@@ -77,6 +77,13 @@ class InOutZone:
         """n.(x - x_plane): negative behind the plane (in the buffer)."""
         return (pos - self.plane_point) @ self.direction
 
+    def plane_f32(self) -> np.ndarray:
+        """(a, b, c, d) of the plane a x + b y + c z + d = 0 (n, -n.x_plane) rounded to
+        float32, as DualSPHysics stores a zone's plane (``tplane3f``), in float64 [-, m]."""
+        n = np.asarray(self.direction, dtype=np.float64)
+        d = -float(np.dot(n, self.plane_point))
+        return np.append(n, d).astype(np.float32).astype(np.float64)
+
     def in_box(self, pos):
         return np.all((pos >= self.box_min) & (pos <= self.box_max), axis=1)
 

@@ -339,24 +339,36 @@ def test_extrapolation_first_order_reproduces_linear_fields(dim):
         assert np.all(v[:, 1] == 0)
 
 
+def ghost_node(zone, xp):
+    """x_p + 2 d n with d the distance of x_p to the zone's float32 plane (a, b, c, d)."""
+    plane = zone.plane_f32()
+    return xp + 2 * abs(xp @ plane[:3] + plane[3]) / np.linalg.norm(plane[:3]) * plane[:3]
+
+
 def test_extrapolation_zeroth_order_is_shepard_at_ghost_node():
+    """Shepard sums at the ghost node x_g = x_p + 2 d n, d the distance to the zone's plane
+    kept in float32 as DualSPHysics keeps it: on the lattice x_g lands ~1e-8 m off the
+    fluid particle mirrored there, and that particle counts (only rr2 < 1e-18 m^2 is left
+    out)."""
     case, io, p = _linear_field_case(2, 1e3)
     pos, vel, rho, typ = _device_arrays(p)
     io.update_buffer(0.0, pos, vel, rho, typ, grid=_grid(pos, io.h), sorted_index=True)
     buf = np.nonzero(p["type"] == 4)[0]
     z0 = io.zones[0]
+    assert z0.plane_f32()[3] != -(z0.plane_point @ z0.direction)
     fl = np.nonzero(p["type"] == 3)[0]
+    coincident = 0
     for i in buf[::7]:
-        xp = p["pos"][i]
-        d = abs((xp - z0.plane_point) @ z0.direction)
-        xg = xp + 2 * d * z0.direction
+        xg = ghost_node(z0, p["pos"][i])
         r = np.linalg.norm(xg - p["pos"][fl], axis=1)
-        w = kernel_w_np(r, io.h, 2, 2) * (r > 1e-9)
+        coincident += int(np.any(r < 1e-6))
+        w = kernel_w_np(r, io.h, 2, 2) * (r * r >= 1e-18)
         vol = io.mass / p["rho"][fl]
         expect = np.sum(io.mass * w) / np.sum(vol * w)
         assert rho.numpy()[i] == pytest.approx(expect, rel=1e-5)
         expect_vx = np.sum(vol * w * p["vel"][fl, 0]) / np.sum(vol * w)
         assert vel.numpy()[i, 0] == pytest.approx(expect_vx, rel=1e-5)
+    assert coincident > 0
 
 
 def test_update_buffer_also_copies_into_previous_step_arrays():
@@ -502,13 +514,11 @@ def test_extrapolation_visits_periodic_images():
     fpos = p["pos"][fl]
     checked = 0
     for i in buf:
-        xp = p["pos"][i]
-        d = abs((xp - z0.plane_point) @ z0.direction)
-        xg = xp + 2 * d * z0.direction
+        xg = ghost_node(z0, p["pos"][i])
         num = den = 0.0
         for s in images:
             r = np.linalg.norm(xg + s - fpos, axis=1)
-            w = kernel_w_np(r, io.h, 2, 3) * (r > 1e-9)
+            w = kernel_w_np(r, io.h, 2, 3) * (r * r >= 1e-18)
             num += np.sum(io.mass * w)
             den += np.sum(io.mass / p["rho"][fl] * w)
         assert rho.numpy()[i] == pytest.approx(num / den, rel=2e-6)
