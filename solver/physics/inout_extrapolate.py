@@ -9,7 +9,8 @@
   (rho0 or hydrostatic below zsurf).
 - :func:`extrapolate_kernel`: ghost-node extrapolation of density and/or velocity
   (``InteractionInOutExtrap_Double``): sums over normal fluid particles (type 3) within 2h
-  of the mirror image ``x_g = x_p + 2 d n`` with the solver's kernels
+  of the mirror image ``x_g = x_p + 2 d n`` (d from the zone's plane in float32, as
+  DualSPHysics; neighbours closer than rr2 = 1e-18 m^2 left out) with the solver's kernels
   (:mod:`sphsolver.kernels`) and cell list (:mod:`sphsolver.neighbours`); first order when
   ``|det A| >= determlimit``, Shepard when ``A11 > 0``, unchanged otherwise.  Accumulated
   in float64 (DualSPHysics ``extrapolatemode`` 3; the velocity rows use the gradient of

@@ -11,27 +11,27 @@ its SOURCE.md), Symplectic, Wendland, artificial viscosity, DBC:
   calculated zsurf and advanced refilling, its points 3 dp above the water so that its
   gauge finds the surface (which then sets the buffer density and the refilling).
 
-sphsolver runs each XML through gencase for 0.6 s (13 parts; the reference files hold 1 s)
-and is compared part by part with DualSPHysics's numbers, within the issue's 1 %: particles
-in the domain, particles created and removed by the zones (1 % of DualSPHysics's totals at
-0.6 s), the outlet's calculated zsurf, and the discharge per unit width at x = 0.5, 1 and
-1.5 m (sum u V / 4dp in a slab 4dp wide) averaged over t = 0.3-0.6 s.  DualSPHysics's CPU
-runs are deterministic here (1 and 2 OpenMP threads give the same numbers).  Over the full
-1 s the particle counts stay as close (``tallout``: equal at every part), but in
-``tallout`` the outlet's advanced refilling has created (and the outlet removed) 3
-particles more than DualSPHysics by 1 s (1.1 % of 282).  Parts every 0.002 s put the first
-of them at step 911 (t = 0.396 s): sphsolver's refilling creates an outlet particle at
-0.0799825 m behind the plane, 1.75e-5 m inside the 0.08 m width, where DualSPHysics
-creates none (its count stays), and one more particle leaves at the outlet, so the
-particles in the domain stay equal; the creations counted every 0.002 s agree until then
-(one of sphsolver's, at step 561, was 7e-6 m inside the width).  A point's extent
-d + sqrt(dp^2 - s^2) changes fast where a buffer particle's lateral distance s is close
-to dp, so the 1e-7 m differences of the two codes' positions decide such borderline
-creations: a sensitivity of the refilling rule, not a different rule, and not
-DualSPHysics's nondeterminism (its 1- and 2-thread runs agree).  The reference files hold
-3 s; over 3 s sphsolver drifts from DualSPHysics no further than DualSPHysics does from
-itself with its neighbour cells of side h (``<name>_dsph54_cellh.csv``: the same sums in
-another order), SOURCE.md has the numbers.
+sphsolver runs each XML through gencase for 0.6 s (13 parts; the reference files hold 3 s)
+and is compared part by part with DualSPHysics's numbers: the particles in the domain,
+created and removed by the zones equal at every part, the outlet's calculated zsurf within
+0.1 % and the discharge per unit width at x = 0.5, 1 and 1.5 m (sum u V / 4dp in a slab 4dp
+wide) averaged over t = 0.3-0.6 s within 0.5 % (DualSPHysics's own spread there, its
+neighbour cells of side h against 2h: the same counts, zsurf within 1.4e-5, Q within
+0.36 %; sphsolver: Q within 1.3e-5, zsurf within 3.1e-5).  DualSPHysics's CPU runs are
+deterministic here (1 and 2 OpenMP threads give the same numbers).
+
+Run step by step, the two codes now first differ in ``tallout`` at t = 0.802 s (step
+1852: an outlet buffer particle 2e-5 m deeper in sphsolver leaves the buffer one step
+earlier), by when the positions of the two runs are as far apart as DualSPHysics's h-cell
+and 2h-cell runs (median 8e-6 m against 7e-6 m at 0.8 s): round-off amplified by the flow.
+The earlier divergence (t = 0.40 s, an outlet refilling particle created 1.75e-5 m inside
+the buffer width by sphsolver only) came from the outlet's extrapolated velocity: the
+ghost node of a buffer particle on the lattice falls on a fluid particle, and
+DualSPHysics's float32 plane puts it 1e-8 m off that particle, which it counts (sphsolver
+left it out: 0.384 instead of 0.372 m/s at the bottom at t = 0, see
+``test_outlet_buffer_initial_velocity``).  The reference files hold 3 s; SOURCE.md has the
+comparison over 3 s, where sphsolver drifts from DualSPHysics about as far as DualSPHysics
+does from itself.
 """
 
 import csv
@@ -101,11 +101,9 @@ def test_particle_counts_every_part(channel):
     name, ref, got = channel
     assert len(got) == len(ref)
     for r, g in zip(ref, got):
-        assert g["time"] == pytest.approx(r["time"], abs=2e-3)
-        assert abs(g["np"] - r["np"]) <= 0.01 * r["np"], (name, r["part"], g["np"], r["np"])
-        for key in ("created", "removed"):
-            assert abs(g[key] - r[key]) <= 0.01 * ref[-1][key], (name, r["part"], key,
-                                                                 g[key], r[key])
+        assert g["time"] == pytest.approx(r["time"], abs=2e-5)   # the same step (dt ~4.5e-4 s)
+        for key in ("np", "created", "removed"):
+            assert g[key] == r[key], (name, r["part"], key, g[key], r[key])
 
 
 def test_discharge_at_stations(channel):
@@ -114,13 +112,36 @@ def test_discharge_at_stations(channel):
     for s, x in enumerate(STATIONS):
         q_ref = np.mean([ref[k][f"q_x{x:g}"] for k in window])
         q_got = np.mean([got[k]["q"][s] for k in window])
-        assert q_got == pytest.approx(q_ref, rel=0.01), (name, x, q_got, q_ref)
+        assert q_got == pytest.approx(q_ref, rel=0.005), (name, x, q_got, q_ref)
 
 
 def test_outlet_zsurf_every_part(channel):
     name, ref, got = channel
     for r, g in zip(ref[1:], got[1:]):
-        assert g["zsurf_outlet"] == pytest.approx(r["zsurf_outlet"], rel=0.01), (name, r["part"])
+        assert g["zsurf_outlet"] == pytest.approx(r["zsurf_outlet"], rel=1e-3), (name, r["part"])
+
+
+def test_outlet_buffer_initial_velocity(tmp_path):
+    """``tallout`` at t = 0: the extrapolated velocity of each of the 40 outlet buffer
+    particles (Shepard sums at the ghost node, zeroth order with determlimit 1e+3) equals
+    DualSPHysics's ``Part_0000`` (``tallout_outlet_part0_dsph54.csv``) to 1e-6 m/s.  The
+    buffer particles sit on the lattice, their ghost nodes on fluid particles: from the
+    zone's float32 plane the ghost node lands ~1e-8 m off that particle, which counts in
+    the sums as in DualSPHysics (left out, the bottom row would get 0.384 m/s instead of
+    0.372)."""
+    with open(os.path.join(DATA, "tallout_outlet_part0_dsph54.csv")) as f:
+        ref = {int(r["idp"]): r for r in csv.DictReader(f)}
+    run_channel("tallout", tmp_path, tmax=0.001)
+    a, at = read_part(list_parts(str(tmp_path))[0])
+    assert float(at["time"]) == 0.0
+    buf = np.nonzero((a["type"] == 4) & (a["pos"][:, 0] > 1.99))[0]
+    assert sorted(int(i) for i in a["idp"][buf]) == sorted(ref)
+    for i in buf:
+        r = ref[int(a["idp"][i])]
+        assert a["pos"][i, 0] == pytest.approx(float(r["x"]), abs=1e-6)
+        assert a["pos"][i, 2] == pytest.approx(float(r["z"]), abs=1e-6)
+        assert a["vel"][i, 0] == pytest.approx(float(r["u"]), abs=1e-6), int(a["idp"][i])
+        assert a["vel"][i, 2] == pytest.approx(float(r["w"]), abs=1e-6)
 
 
 def test_variable_inlet_velocity_file_and_zsurf_times():
