@@ -110,9 +110,15 @@ def parts_before(folder, index: int) -> list:
     return found
 
 
+# parts submitted and not yet written at most: a run whose parts come faster than the disk
+# takes them waits for the writer, instead of holding every snapshot in memory (and, at a
+# signal, writing the whole backlog before it stops)
+MAX_PENDING_PARTS = 2
+
+
 class PartWriter:
     """The parts of one run, numbered from ``index``, written in ``folder`` by a background
-    thread, with a line per part in Run.out.
+    thread (at most ``MAX_PENDING_PARTS`` waiting), with a line per part in Run.out.
 
     ``sim``: the Simulation; ``ctl``: the run loop's view of it (``sim`` or its MPI
     decomposition: control words, snapshot and exclusion log over all ranks); ``written``: the
@@ -161,6 +167,9 @@ class PartWriter:
         def job():
             write_part_file(path, snap, attrs, ex, rctl)
             write_xdmf(folder, [p for p in snapshot_paths if os.path.exists(p)])
+        if len(self._futures) >= MAX_PENDING_PARTS:
+            # one writer thread, first in first out: the earlier parts are written too
+            concurrent.futures.wait([self._futures[-MAX_PENDING_PARTS]])
         self._futures.append(self._writer.submit(job))
         self._log_part(ictl, tctl, snap, ft_attrs, reason)
         self.index += 1

@@ -266,3 +266,30 @@ def test_sigkill_leaves_readable_parts(tmp_path):
     proc.wait(timeout=60)
     for p in list_parts(tmp_path):
         read_part(p)
+
+
+def test_part_writes_hold_the_run_back(tmp_path, monkeypatch):
+    """Parts that come faster than they are written: at most MAX_PENDING_PARTS wait, so a
+    run holds no backlog of snapshots (and a signal is not followed by minutes of writes)."""
+    import time
+    from sphsolver import run_parts
+    done, backlog = [0], []
+    write = run_parts.write_part_file
+
+    def slow_write(*args, **kwargs):
+        time.sleep(0.05)
+        write(*args, **kwargs)
+        done[0] += 1
+
+    submit = run_parts.PartWriter.submit
+
+    def counted_submit(self, *args, **kwargs):
+        submit(self, *args, **kwargs)
+        backlog.append(len(self._futures) - done[0])
+
+    monkeypatch.setattr(run_parts, "write_part_file", slow_write)
+    monkeypatch.setattr(run_parts.PartWriter, "submit", counted_submit)
+    rc = cb.run_cli(small_dambreak(), tmp_path, "--tmax", "0.02", "--tout", "0.0005")
+    assert rc == 0
+    assert len(list_parts(tmp_path)) == len(backlog) > 20
+    assert max(backlog) <= run_parts.MAX_PENDING_PARTS
