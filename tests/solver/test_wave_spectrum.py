@@ -39,6 +39,32 @@ def read_serie(path):
     return lines[:i + 1], np.array([[float(v) for v in line.split(";")] for line in lines[i + 1:]])
 
 
+def assert_serie_as_dualsphysics(path, data):
+    """Our _Serie.csv ``path`` has DualSPHysics's header and values to 1e-12 m (the file of
+    the same name in ``data``)."""
+    name = os.path.basename(path)
+    head_ref, ref = read_serie(os.path.join(data, name))
+    head, ours = read_serie(path)
+    assert head == head_ref, name
+    assert ours.shape == ref.shape, name
+    assert np.max(np.abs(ours - ref)) < 1e-12, name
+
+
+def assert_savemotion_as_dualsphysics(path, data):
+    """Our savemotion file ``path`` has DualSPHysics's header (but its execution mode),
+    columns (but Velx_o2, Velz_o2, which are not written), rows, and values to the 6 printed
+    decimals (the file of the same name in ``data``); returns (columns, DualSPHysics's
+    table)."""
+    name = os.path.basename(path)
+    head_ref, cols_ref, ref = read_dsph(os.path.join(data, name))
+    head, cols, ours = read_dsph(path)
+    assert [h for h in head_ref if not h.startswith("Execution mode")] == head, name
+    assert cols == cols_ref[:len(cols)], name
+    assert ours.shape == (ref.shape[0], len(cols)), name
+    assert np.max(np.abs(ours - ref[:, :len(cols)])) <= 1.0000001e-6, name
+    return cols, ref
+
+
 def test_spectrum_and_discretisation_equal_dualsphysics(paddles, tmp_path):
     """The _Energy.csv files (frequency range, S(f_i), df, bars: 13 digits) are identical."""
     assert [p.mkbound for p in paddles] == [1, 2, 3]
@@ -59,19 +85,10 @@ def test_zero_phase_series_equal_dualsphysics(paddles, tmp_path):
     (13 printed digits), the savemotion columns to their 6 printed decimals."""
     for p in paddles[:2]:
         (path,) = wsp.write_series(tmp_path, p)
-        name = os.path.basename(path)
-        head_ref, ref = read_serie(os.path.join(DATA, name))
-        head, ours = read_serie(path)
-        assert head == head_ref, name
-        assert ours.shape == ref.shape, name
-        assert np.max(np.abs(ours - ref)) < 1e-12, name
+        assert_serie_as_dualsphysics(path, DATA)
         (path,) = wsp.write_savemotion(tmp_path, p, wpad.savemotion_name)
-        head_ref, cols_ref, ref = read_dsph(os.path.join(DATA, os.path.basename(path)))
-        head, cols, ours = read_dsph(path)
-        assert [h for h in head_ref if not h.startswith("Execution mode")] == head
-        assert cols == cols_ref[:len(cols)]        # Velx_o2, Velz_o2 are not written
-        assert ours.shape == (ref.shape[0], len(cols))
-        assert np.max(np.abs(ours - ref[:, :len(cols)])) <= 1.0000001e-6, name
+        name = os.path.basename(path)
+        cols, ref = assert_savemotion_as_dualsphysics(path, DATA)
         t = ref[1:, 0]
         sm = p.savemotion[0]
         exact = [p.motion(t), *p.theory(t, sm.xpos, sm.zpos)]

@@ -18,8 +18,9 @@ from sphsolver.physics import mersenne_twister as mt
 from sphsolver.physics import wave_paddle as wpad
 from sphsolver.physics import wave_spectrum as wsp
 
-from test_wave_paddle import fake_case, read_dsph
-from test_wave_spectrum import PRM, _spectrum_node, read_serie
+from test_wave_paddle import fake_case
+from test_wave_spectrum import (PRM, _spectrum_node, assert_savemotion_as_dualsphysics,
+                                assert_serie_as_dualsphysics)
 
 DATA = os.path.join(os.path.dirname(__file__), "..", "data", "dualsphysics",
                     "wave_spectrum_random")
@@ -61,18 +62,9 @@ def test_series_and_motion_equal_dualsphysics(paddles, tmp_path, mkbound):
     bins and the random-phase flap of seed 2^32 - 1."""
     p = paddles[mkbound - 1]
     (path,) = wsp.write_series(tmp_path, p)
-    head_ref, ref = read_serie(os.path.join(DATA, os.path.basename(path)))
-    head, ours = read_serie(path)
-    assert head == head_ref
-    assert ours.shape == ref.shape
-    assert np.max(np.abs(ours - ref)) < 1e-12
+    assert_serie_as_dualsphysics(path, DATA)
     (path,) = wsp.write_savemotion(tmp_path, p, wpad.savemotion_name)
-    head_ref, cols_ref, ref = read_dsph(os.path.join(DATA, os.path.basename(path)))
-    head, cols, ours = read_dsph(path)
-    assert [h for h in head_ref if not h.startswith("Execution mode")] == head
-    assert cols == cols_ref[:len(cols)]        # Velx_o2, Velz_o2 are not written
-    assert ours.shape == (ref.shape[0], len(cols))
-    assert np.max(np.abs(ours - ref[:, :len(cols)])) <= 1.0000001e-6
+    assert_savemotion_as_dualsphysics(path, DATA)
 
 
 def test_random_bins_follow_the_seed(paddles):
