@@ -155,6 +155,16 @@ def copy_tau(ictl: wp.array(dtype=wp.int32), src: wp.array(dtype=wp.spatial_vect
 
 
 @wp.func
+def tensile_share(p: float, rho: float) -> float:
+    """One particle's part of the cubic kernel's tensile correction R_ab = f^4 (R_a + R_b)
+    (Monaghan 2000): R = 0.01 p / rho^2 for p > 0, else -0.2 p / rho^2 [m^5 kg^-1 s^-2]."""
+    r = p / (rho * rho)
+    if p > 0.0:
+        return r * 0.01
+    return r * (-0.2)
+
+
+@wp.func
 def no_penetration_pair(dp: float, r: float, dr: wp.vec3, gvec: wp.vec3,
                         dvm: wp.vec3) -> wp.spatial_vector:
     """mDBC2 NoPenetration (DualSPHysics v5.4 ``InteractionForcesFluid``/``ComputeNoPenVel``):
@@ -270,11 +280,7 @@ def make_interaction(cfg: Config, fast_math: bool = False):
         npcount = wp.vec3(0.0, 0.0, 0.0)
         tensa = float(0.0)
         if wp.static(TENSILE):
-            tensa = pra / (rhoa * rhoa)
-            if pra > 0.0:
-                tensa = tensa * 0.01
-            else:
-                tensa = tensa * (-0.2)
+            tensa = tensile_share(pra, rhoa)
         cs = grid.cell_size
         nim = int(1)
         if wp.static(PERIODIC):
@@ -366,14 +372,9 @@ def make_interaction(cfg: Config, fast_math: bool = False):
                             prb = press[j]
                             pab = (pra + prb) / (rhoa * rhob)
                             if wp.static(TENSILE):
-                                tensb = prb / (rhob * rhob)
-                                if prb > 0.0:
-                                    tensb = tensb * 0.01
-                                else:
-                                    tensb = tensb * (-0.2)
                                 fab = kernel_w(r, h, KER, DIM) / c.wdeltap
                                 fab = fab * fab
-                                pab += fab * fab * (tensa + tensb)
+                                pab += fab * fab * (tensa + tensile_share(prb, rhob))
                             if wp.static(VISCO == 1):
                                 alpha = c.visco
                                 if not b_fluid:
