@@ -113,16 +113,16 @@ def _block_key(cell: int, ptype: wp.uint8) -> int:
 def _set_range(ictl: wp.array(dtype=wp.int32), i: int, k: int, prev: int, nxt: int,
                sentinel: int, cell_start: wp.array(dtype=wp.int32),
                cell_end: wp.array(dtype=wp.int32), bound_end: wp.array(dtype=wp.int32)):
-    """The ranges entry i (sorted key k, its neighbours' keys prev/nxt, -1 at the ends)
-    starts or ends."""
+    """The ranges entry i (sorted key k, its neighbours' keys prev/nxt, -1 at the ends: no
+    cell) starts or ends."""
     cell = k >> 1
-    if (prev >> 1) != cell or prev < 0:
+    if (prev >> 1) != cell:
         cell_start[cell] = i
         if cell == sentinel:
             ictl[0] = i
-    if (k & 1) == 1 and (prev != k or prev < 0):
+    if (k & 1) == 1 and prev != k:
         bound_end[cell] = i
-    if (nxt >> 1) != cell or nxt < 0:
+    if (nxt >> 1) != cell:
         cell_end[cell] = i + 1
         if (k & 1) == 0:
             bound_end[cell] = i + 1
